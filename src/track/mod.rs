@@ -1,0 +1,5 @@
+//! Track irregularity: the ORE B176 spectrum and the axle geometry (spec section 6).
+
+pub mod psd;
+
+pub use psd::{TrackQuality, TrackSpectrum};
