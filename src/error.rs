@@ -109,6 +109,8 @@ pub enum Error {
     },
     /// A parameter file that is not valid JSON or has unknown fields.
     ParameterFile(String),
+    /// A malformed value given by the user (command-line grid, track name, ...).
+    Argument(String),
     /// A numerical procedure that did not reach its tolerance.
     Numerical(String),
 }
@@ -144,6 +146,7 @@ impl fmt::Display for Error {
                 write!(f, "{name} = {value} is not allowed: it must be {allowed}")
             }
             Self::ParameterFile(msg) => write!(f, "parameter file: {msg}"),
+            Self::Argument(msg) => f.write_str(msg),
             Self::Numerical(msg) => write!(f, "numerical failure: {msg}"),
         }
     }

@@ -11,10 +11,14 @@
 //! stepping that the FMU exposes through its C ABI.
 #![deny(missing_docs)]
 
+pub mod comfort;
 pub mod error;
 pub mod filters;
+pub mod frf;
 pub mod model;
+pub mod optimize;
 pub mod quadrature;
+pub mod study;
 pub mod track;
 
 pub use error::{Error, Range};

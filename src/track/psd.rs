@@ -48,7 +48,7 @@ impl std::str::FromStr for TrackQuality {
             "high" => Ok(TrackQuality::High),
             other => {
                 let a: f64 = other.parse().map_err(|_| {
-                    Error::ParameterFile(format!(
+                    Error::Argument(format!(
                         "track `{s}`: expected low, high, or a roughness A in rad m"
                     ))
                 })?;

@@ -1,0 +1,589 @@
+//! Frequency-domain comfort index N_MV (spec section 8, Gaussian hypothesis):
+//!
+//! N_MV = 6 Phi^-1(0.95) sigma_w,
+//! sigma_w^2 = (1/pi) int_0^inf G(omega) |H_acc(omega)|^2 |W_ab(i omega)|^2 domega.
+//!
+//! # How it is made fast
+//!
+//! The per-axle responses H_j(omega) do not depend on the speed, and they depend on the
+//! secondary damping only through a rank-2 term (the two vertical secondary dampers).
+//! [`ComfortModel`] therefore solves the 7 x 7 system once per quadrature node at a
+//! reference damping and obtains any other damping by the Sherman-Morrison-Woodbury
+//! formula with a 2 x 2 solve. Speed enters only through the track density and the
+//! axle phases e^{i omega d_j / V}; expanding |sum_j H_j e^{i omega d_j/V}|^2 into
+//! pairs turns a whole speed x damping grid into one matrix product
+//! (see [`ComfortModel::sweep`]).
+
+use nalgebra::{DMatrix, SMatrix};
+use rayon::prelude::*;
+
+use crate::error::{Error, Range};
+use crate::filters::{C64, w_ab};
+use crate::frf::{axle_offsets_m, displacement_response, dynamic_stiffness, track_forcing};
+use crate::model::matrices::{N_AXLES, N_DOF, Vehicle};
+use crate::model::points::Point;
+use crate::quadrature::gauss_legendre_8;
+use crate::track::TrackSpectrum;
+
+/// Phi^-1(0.95), the 95 % quantile of the standard normal distribution (the spec rounds
+/// it to 1.6449).
+pub const PHI_INV_095: f64 = 1.644_853_626_951_472_2;
+
+/// N_MV from the standard deviation of the weighted acceleration [m/s^2].
+pub fn n_mv_from_sigma(sigma_m_per_s2: f64) -> f64 {
+    6.0 * PHI_INV_095 * sigma_m_per_s2
+}
+
+/// Composite 8-point Gauss-Legendre rule on [0, omega_max].
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyGrid {
+    /// Panel boundaries [rad/s], increasing.
+    pub breaks: Vec<f64>,
+    /// Quadrature nodes [rad/s].
+    pub nodes: Vec<f64>,
+    /// Quadrature weights [rad/s].
+    pub weights: Vec<f64>,
+}
+
+impl FrequencyGrid {
+    /// Gauss-Legendre nodes on the panels between consecutive `breaks`.
+    pub fn from_breaks(breaks: Vec<f64>) -> Self {
+        let (x, w) = gauss_legendre_8();
+        let mut nodes = Vec::with_capacity(8 * breaks.len());
+        let mut weights = Vec::with_capacity(8 * breaks.len());
+        for pair in breaks.windows(2) {
+            let (mid, half) = (0.5 * (pair[0] + pair[1]), 0.5 * (pair[1] - pair[0]));
+            for k in 0..8 {
+                nodes.push(mid + half * x[k]);
+                weights.push(half * w[k]);
+            }
+        }
+        Self {
+            breaks,
+            nodes,
+            weights,
+        }
+    }
+
+    /// The grid used by the study: 8-point Gauss-Legendre panels of
+    /// - 0.8 rad/s up to 20 rad/s, where the lightly damped carbody bounce and pitch
+    ///   peaks sit (half-width zeta omega about 0.4 rad/s at zeta_c = 0.05);
+    /// - 2.5 rad/s up to 100 rad/s: bending (8 Hz, 1.5 % damped), the bogie modes, and
+    ///   the axle-spacing phase, whose period in omega is 2 pi V / (2 a_c + 2 a_b), about
+    ///   4 rad/s at 50 km/h;
+    /// - 16 rad/s up to 2 pi 100 Hz, where W_a cuts off and the integrand has fallen
+    ///   by orders of magnitude.
+    ///
+    /// 720 nodes. On the study grid (50-300 km/h, zeta_c 0.05-0.40) sigma_w agrees with
+    /// [`Self::refined`]`(4)` to about 1e-6 relative and with an upper limit of 300 Hz
+    /// to about 1e-7 (both are tests).
+    pub fn standard() -> Self {
+        Self::with_panel_widths([0.8, 2.5, 16.0])
+    }
+
+    /// Panels of the given widths [rad/s] on [0, 20], [20, 100] and [100, 2 pi 100 Hz].
+    pub fn with_panel_widths(widths_rad_per_s: [f64; 3]) -> Self {
+        let mut breaks = Vec::new();
+        let mut push_range = |from: f64, to: f64, step: f64| {
+            let n = ((to - from) / step).round() as usize;
+            for i in 0..n {
+                breaks.push(from + (to - from) * i as f64 / n as f64);
+            }
+        };
+        let f_max = 2.0 * std::f64::consts::PI * 100.0;
+        push_range(0.0, 20.0, widths_rad_per_s[0]);
+        push_range(20.0, 100.0, widths_rad_per_s[1]);
+        push_range(100.0, f_max, widths_rad_per_s[2]);
+        breaks.push(f_max);
+        Self::from_breaks(breaks)
+    }
+
+    /// The same rule with every panel split into `factor` equal panels.
+    pub fn refined(&self, factor: usize) -> Self {
+        let mut breaks = Vec::with_capacity(self.breaks.len() * factor);
+        for pair in self.breaks.windows(2) {
+            for k in 0..factor {
+                breaks.push(pair[0] + (pair[1] - pair[0]) * k as f64 / factor as f64);
+            }
+        }
+        breaks.push(*self.breaks.last().expect("a grid has panels"));
+        Self::from_breaks(breaks)
+    }
+
+    /// The same rule extended with panels of width `step` up to `omega_max`.
+    pub fn extended(&self, omega_max: f64, step: f64) -> Self {
+        let mut breaks = self.breaks.clone();
+        let last = *breaks.last().expect("a grid has panels");
+        let n = ((omega_max - last) / step).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            breaks.push(last + (omega_max - last) * k as f64 / n as f64);
+        }
+        Self::from_breaks(breaks)
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// True for a grid without nodes.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+}
+
+/// Whether the acceleration is weighted with W_ab (comfort) or not (raw acceleration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Weighting {
+    /// EN 12299 vertical weighting W_ab.
+    Wab,
+    /// Unweighted vertical acceleration.
+    None,
+}
+
+/// Everything about one quadrature node that does not depend on damping or speed.
+#[derive(Debug, Clone)]
+struct Node {
+    omega: f64,
+    weight: f64,
+    wab: C64,
+    /// -w^2 L_p Z_ref^-1 (R + i w P): acceleration per axle at the reference damping.
+    ly: [[C64; N_AXLES]; 3],
+    /// -w^2 L_p Z_ref^-1 U.
+    lw: [[C64; 2]; 3],
+    /// U^T Z_ref^-1 U.
+    s: [[C64; 2]; 2],
+    /// U^T Z_ref^-1 (R + i w P).
+    t: [[C64; N_AXLES]; 2],
+}
+
+/// Per-axle acceleration responses at the three points for one damping, on the grid:
+/// `h[node][point][axle]`.
+#[derive(Debug, Clone)]
+pub struct AxleResponses {
+    /// The responses (weighted or not, as requested).
+    pub h: Vec<[[C64; N_AXLES]; 3]>,
+}
+
+/// Reference damping ratio at which the full solves are done; any other damping is a
+/// rank-2 update of it, which is exact at any damping including zero.
+const ZETA_REFERENCE: f64 = 0.2;
+
+/// The comfort integrator of one vehicle on one frequency grid.
+#[derive(Debug, Clone)]
+pub struct ComfortModel {
+    vehicle: Vehicle,
+    grid: FrequencyGrid,
+    nodes: Vec<Node>,
+    c_reference: f64,
+    offsets_m: [f64; N_AXLES],
+}
+
+impl ComfortModel {
+    /// Precomputes the reference solves on `grid`.
+    pub fn new(vehicle: &Vehicle, grid: FrequencyGrid) -> Self {
+        let c_reference = vehicle.params.secondary_damping_from_zeta(ZETA_REFERENCE);
+        let matrices = vehicle.matrices([c_reference; 2]);
+        let mut u = SMatrix::<C64, N_DOF, 2>::zeros();
+        for bogie in 0..2 {
+            u.set_column(
+                bogie,
+                &vehicle.secondary_stroke(bogie).map(|v| C64::new(v, 0.0)),
+            );
+        }
+        let rows: [SMatrix<C64, 1, N_DOF>; 3] = Point::ALL.map(|p| {
+            p.displacement_row(vehicle)
+                .transpose()
+                .map(|v| C64::new(v, 0.0))
+        });
+        let wab = w_ab();
+        let nodes = grid
+            .nodes
+            .par_iter()
+            .zip(grid.weights.par_iter())
+            .map(|(&omega, &weight)| {
+                let lu = dynamic_stiffness(&matrices, omega).lu();
+                let y = lu
+                    .solve(&track_forcing(&matrices, omega))
+                    .expect("damped system");
+                let w = lu.solve(&u).expect("damped system");
+                let scale = C64::new(-omega * omega, 0.0);
+                let ly = rows.map(|r| {
+                    let v = r * y * scale;
+                    std::array::from_fn(|j| v[j])
+                });
+                let lw = rows.map(|r| {
+                    let v = r * w * scale;
+                    [v[0], v[1]]
+                });
+                let s = u.adjoint() * w; // U is real: adjoint = transpose
+                let t = u.adjoint() * y;
+                Node {
+                    omega,
+                    weight,
+                    wab: wab.eval(C64::new(0.0, omega)),
+                    ly,
+                    lw,
+                    s: [[s[(0, 0)], s[(0, 1)]], [s[(1, 0)], s[(1, 1)]]],
+                    t: [
+                        std::array::from_fn(|j| t[(0, j)]),
+                        std::array::from_fn(|j| t[(1, j)]),
+                    ],
+                }
+            })
+            .collect();
+        Self {
+            vehicle: vehicle.clone(),
+            grid,
+            nodes,
+            c_reference,
+            offsets_m: axle_offsets_m(vehicle),
+        }
+    }
+
+    /// The model on the standard grid.
+    pub fn standard(vehicle: &Vehicle) -> Self {
+        Self::new(vehicle, FrequencyGrid::standard())
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// The frequency grid.
+    pub fn grid(&self) -> &FrequencyGrid {
+        &self.grid
+    }
+
+    /// Checks a damping ratio for the study: finite and non-negative.
+    pub fn check_zeta(zeta_c: f64) -> Result<f64, Error> {
+        Error::check("zeta_c", zeta_c, Range::closed(0.0, 10.0))
+    }
+
+    /// Checks a speed [m/s]: finite and positive.
+    pub fn check_speed(speed_m_per_s: f64) -> Result<f64, Error> {
+        Error::check("speed [m/s]", speed_m_per_s, Range::positive())
+    }
+
+    /// Change of the per-side-pair damping coefficient 2 c_zc against the reference.
+    fn damping_delta(&self, zeta_c: f64) -> f64 {
+        2.0 * (self.vehicle.params.secondary_damping_from_zeta(zeta_c) - self.c_reference)
+    }
+
+    /// Per-axle accelerations at the three points for damping ratio zeta_c on both bogies.
+    pub fn axle_responses(&self, zeta_c: f64, weighting: Weighting) -> AxleResponses {
+        let delta = self.damping_delta(zeta_c);
+        AxleResponses {
+            h: self
+                .nodes
+                .iter()
+                .map(|n| node_response(n, delta, weighting))
+                .collect(),
+        }
+    }
+
+    /// Track density times quadrature weight over pi at each node, for speed V: the
+    /// measure of the variance integral.
+    fn measure(&self, speed_m_per_s: f64, spectrum: &TrackSpectrum) -> Vec<f64> {
+        self.nodes
+            .iter()
+            .map(|n| n.weight * spectrum.temporal(n.omega, speed_m_per_s) / std::f64::consts::PI)
+            .collect()
+    }
+
+    /// Axle phases e^{i omega d_j / V} at each node.
+    fn phases(&self, speed_m_per_s: f64) -> Vec<[C64; N_AXLES]> {
+        self.nodes
+            .iter()
+            .map(|n| {
+                self.offsets_m
+                    .map(|d| C64::from_polar(1.0, n.omega * d / speed_m_per_s))
+            })
+            .collect()
+    }
+
+    /// sigma^2 at the three points for precomputed `responses` at speed V [m/s].
+    pub fn variances(
+        &self,
+        responses: &AxleResponses,
+        speed_m_per_s: f64,
+        spectrum: &TrackSpectrum,
+    ) -> [f64; 3] {
+        let measure = self.measure(speed_m_per_s, spectrum);
+        let phases = self.phases(speed_m_per_s);
+        let mut out = [0.0; 3];
+        for ((h, g), e) in responses.h.iter().zip(&measure).zip(&phases) {
+            for p in 0..3 {
+                let sum: C64 = (0..N_AXLES).map(|j| h[p][j] * e[j]).sum();
+                out[p] += g * sum.norm_sqr();
+            }
+        }
+        out
+    }
+
+    /// N_MV at the three points (C, B1, B2) at speed V [m/s] and damping ratio zeta_c.
+    pub fn n_mv(&self, speed_m_per_s: f64, zeta_c: f64, spectrum: &TrackSpectrum) -> [f64; 3] {
+        let r = self.axle_responses(zeta_c, Weighting::Wab);
+        self.variances(&r, speed_m_per_s, spectrum)
+            .map(|v| n_mv_from_sigma(v.sqrt()))
+    }
+
+    /// Standard deviations of the (weighted or raw) acceleration at C, B1, B2 [m/s^2].
+    pub fn sigmas(
+        &self,
+        speed_m_per_s: f64,
+        zeta_c: f64,
+        spectrum: &TrackSpectrum,
+        weighting: Weighting,
+    ) -> [f64; 3] {
+        let r = self.axle_responses(zeta_c, weighting);
+        self.variances(&r, speed_m_per_s, spectrum).map(f64::sqrt)
+    }
+
+    /// One-sided PSD of the (weighted or raw) acceleration at `point` in the spec's
+    /// convention (sigma^2 = (1/pi) int_0^inf PSD domega), at the given frequencies.
+    pub fn acceleration_psd(
+        &self,
+        speed_m_per_s: f64,
+        zeta_c: f64,
+        spectrum: &TrackSpectrum,
+        point: Point,
+        weighting: Weighting,
+        omegas_rad_per_s: &[f64],
+    ) -> Vec<f64> {
+        let m = self.vehicle.matrices_for_zeta(zeta_c);
+        let row = point
+            .displacement_row(&self.vehicle)
+            .map(|v| C64::new(v, 0.0));
+        let wab = w_ab();
+        omegas_rad_per_s
+            .iter()
+            .map(|&w| {
+                let x = displacement_response(&m, w);
+                let h: C64 = (0..N_AXLES)
+                    .map(|j| {
+                        (row.transpose() * x.column(j))[0]
+                            * C64::from_polar(1.0, w * self.offsets_m[j] / speed_m_per_s)
+                    })
+                    .sum::<C64>()
+                    * (-w * w);
+                let filter = match weighting {
+                    Weighting::Wab => wab.gain_squared(w),
+                    Weighting::None => 1.0,
+                };
+                spectrum.temporal(w, speed_m_per_s) * h.norm_sqr() * filter
+            })
+            .collect()
+    }
+
+    /// N_MV at one point for one speed, as a function of the damping ratio: the inner
+    /// loop of the optimum search, with the speed-dependent parts computed once.
+    pub fn at_speed(&self, speed_m_per_s: f64, spectrum: &TrackSpectrum) -> SpeedSlice<'_> {
+        SpeedSlice {
+            model: self,
+            measure: self.measure(speed_m_per_s, spectrum),
+            phases: self.phases(speed_m_per_s),
+        }
+    }
+
+    /// The speed-dependent half of a sweep: track density times the cosine and sine of
+    /// each axle pair's phase difference, at every node, for each speed.
+    pub fn speed_basis(&self, speeds_m_per_s: &[f64], spectrum: &TrackSpectrum) -> SpeedBasis {
+        let classes = pair_classes(&self.offsets_m);
+        let n_feat = 1 + 2 * classes.len();
+        let rows = self.nodes.len() * n_feat;
+        let mut basis = DMatrix::<f64>::zeros(rows, speeds_m_per_s.len());
+        basis
+            .as_mut_slice()
+            .par_chunks_mut(rows)
+            .zip(speeds_m_per_s.par_iter())
+            .for_each(|(col, &v)| {
+                for (n, node) in self.nodes.iter().enumerate() {
+                    let g = node.weight * spectrum.temporal(node.omega, v) / std::f64::consts::PI;
+                    let out = &mut col[n * n_feat..(n + 1) * n_feat];
+                    out[0] = g;
+                    for (c, class) in classes.iter().enumerate() {
+                        let (sin, cos) = (node.omega * class.offset_difference_m / v).sin_cos();
+                        out[1 + 2 * c] = g * cos;
+                        out[2 + 2 * c] = g * sin;
+                    }
+                }
+            });
+        SpeedBasis {
+            classes,
+            n_feat,
+            basis,
+        }
+    }
+
+    /// sigma^2 of the weighted acceleration for every speed of `basis` x damping ratio x
+    /// point, as `[speed][zeta][point]`, by one matrix product (module docs).
+    pub fn variances_on(&self, basis: &SpeedBasis, zetas: &[f64]) -> Vec<Vec<[f64; 3]>> {
+        let (classes, n_feat) = (&basis.classes, basis.n_feat);
+        let rows = self.nodes.len() * n_feat;
+        // Damping features: per node, sum |h_j|^2 and the pair products of each class,
+        // stored transposed ([zeta, point] x features) for the product below.
+        let n_out = 3 * zetas.len();
+        let mut features_t = DMatrix::<f64>::zeros(n_out, rows);
+        let per_zeta: Vec<Vec<f64>> = zetas
+            .par_iter()
+            .map(|&zeta| {
+                let delta = self.damping_delta(zeta);
+                let mut cols = vec![0.0; 3 * rows];
+                for (n, node) in self.nodes.iter().enumerate() {
+                    let h = node_response(node, delta, Weighting::Wab);
+                    for p in 0..3 {
+                        let out = &mut cols[p * rows + n * n_feat..p * rows + (n + 1) * n_feat];
+                        out[0] = h[p].iter().map(|z| z.norm_sqr()).sum();
+                        for (c, class) in classes.iter().enumerate() {
+                            let q: C64 = class
+                                .pairs
+                                .iter()
+                                .map(|&(j, k)| h[p][j] * h[p][k].conj())
+                                .sum();
+                            out[1 + 2 * c] = 2.0 * q.re;
+                            out[2 + 2 * c] = -2.0 * q.im;
+                        }
+                    }
+                }
+                cols
+            })
+            .collect();
+        for (z, cols) in per_zeta.iter().enumerate() {
+            for p in 0..3 {
+                for (r, v) in cols[p * rows..(p + 1) * rows].iter().enumerate() {
+                    features_t[(3 * z + p, r)] = *v;
+                }
+            }
+        }
+        // variances^T ([zeta, point] x speeds) = features^T basis in nalgebra's blocked
+        // kernel (a transposed product would fall back to dot products); two halves of
+        // the speeds in parallel, since the kernel itself is single-threaded.
+        let n_speeds = basis.basis.ncols();
+        let half = n_speeds.div_ceil(2);
+        let (left, right) = rayon::join(
+            || &features_t * basis.basis.columns(0, half),
+            || &features_t * basis.basis.columns(half, n_speeds - half),
+        );
+        (0..n_speeds)
+            .map(|i| {
+                let (m, c) = if i < half {
+                    (&left, i)
+                } else {
+                    (&right, i - half)
+                };
+                (0..zetas.len())
+                    .map(|z| std::array::from_fn(|p| m[(3 * z + p, c)]))
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// sigma^2 of the weighted acceleration for every speed x damping ratio x point, as
+    /// `[speed][zeta][point]`.
+    pub fn sweep_variances(
+        &self,
+        speeds_m_per_s: &[f64],
+        zetas: &[f64],
+        spectrum: &TrackSpectrum,
+    ) -> Vec<Vec<[f64; 3]>> {
+        self.variances_on(&self.speed_basis(speeds_m_per_s, spectrum), zetas)
+    }
+}
+
+/// The speed-dependent factors of a sweep, reusable for any damping ratios
+/// ([`ComfortModel::speed_basis`]).
+#[derive(Debug, Clone)]
+pub struct SpeedBasis {
+    classes: Vec<PairClass>,
+    n_feat: usize,
+    basis: DMatrix<f64>,
+}
+
+/// [`ComfortModel`] with one speed fixed.
+#[derive(Debug, Clone)]
+pub struct SpeedSlice<'a> {
+    model: &'a ComfortModel,
+    measure: Vec<f64>,
+    phases: Vec<[C64; N_AXLES]>,
+}
+
+impl SpeedSlice<'_> {
+    /// N_MV at `point` for damping ratio zeta_c.
+    pub fn n_mv(&self, zeta_c: f64, point: Point) -> f64 {
+        let p = point as usize;
+        let delta = self.model.damping_delta(zeta_c);
+        let var: f64 = self
+            .model
+            .nodes
+            .iter()
+            .zip(&self.measure)
+            .zip(&self.phases)
+            .map(|((node, g), e)| {
+                let h = node_response_point(node, delta, p).map(|h| h * node.wab);
+                let sum: C64 = (0..N_AXLES).map(|j| h[j] * e[j]).sum();
+                g * sum.norm_sqr()
+            })
+            .sum();
+        n_mv_from_sigma(var.sqrt())
+    }
+}
+
+/// Axle pairs (j < k) grouped by their offset difference d_j - d_k.
+#[derive(Debug, Clone)]
+struct PairClass {
+    offset_difference_m: f64,
+    pairs: Vec<(usize, usize)>,
+}
+
+fn pair_classes(offsets_m: &[f64; N_AXLES]) -> Vec<PairClass> {
+    let mut classes: Vec<PairClass> = Vec::new();
+    for j in 0..N_AXLES {
+        for k in j + 1..N_AXLES {
+            let diff = offsets_m[j] - offsets_m[k];
+            match classes
+                .iter_mut()
+                .find(|c| (c.offset_difference_m - diff).abs() < 1e-9)
+            {
+                Some(c) => c.pairs.push((j, k)),
+                None => classes.push(PairClass {
+                    offset_difference_m: diff,
+                    pairs: vec![(j, k)],
+                }),
+            }
+        }
+    }
+    classes
+}
+
+/// M2 = D (I + D S)^-1 with D = i omega delta.
+fn woodbury(node: &Node, delta: f64) -> [[C64; 2]; 2] {
+    let d = C64::new(0.0, node.omega * delta);
+    let one = C64::new(1.0, 0.0);
+    let a = [
+        [one + d * node.s[0][0], d * node.s[0][1]],
+        [d * node.s[1][0], one + d * node.s[1][1]],
+    ];
+    let f = d / (a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+    [[a[1][1] * f, -a[0][1] * f], [-a[1][0] * f, a[0][0] * f]]
+}
+
+/// Unweighted per-axle acceleration at point index `p`.
+fn node_response_point(node: &Node, delta: f64, p: usize) -> [C64; N_AXLES] {
+    let m = woodbury(node, delta);
+    let lw = node.lw[p];
+    let v = [
+        lw[0] * m[0][0] + lw[1] * m[1][0],
+        lw[0] * m[0][1] + lw[1] * m[1][1],
+    ];
+    std::array::from_fn(|j| node.ly[p][j] - (v[0] * node.t[0][j] + v[1] * node.t[1][j]))
+}
+
+fn node_response(node: &Node, delta: f64, weighting: Weighting) -> [[C64; N_AXLES]; 3] {
+    let filter = match weighting {
+        Weighting::Wab => node.wab,
+        Weighting::None => C64::new(1.0, 0.0),
+    };
+    std::array::from_fn(|p| node_response_point(node, delta, p).map(|h| h * filter))
+}

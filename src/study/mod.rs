@@ -1,0 +1,283 @@
+//! The damping study (spec sections 1 and 9): N_MV over speed x damping ratio at C, B1,
+//! B2; the optimal damping ratio per speed and point; the compromise damping for a speed
+//! range.
+
+pub mod grid;
+
+use rayon::prelude::*;
+
+use crate::comfort::{ComfortModel, n_mv_from_sigma};
+use crate::error::{Error, Range};
+use crate::model::points::Point;
+use crate::optimize::brent_minimize;
+use crate::track::{TrackQuality, TrackSpectrum};
+
+pub use grid::Grid;
+
+/// Tolerance of the optimum search in zeta_c: Brent stops within a third of this, so the
+/// reported optimum is within 1e-3 of the true minimiser.
+pub const ZETA_TOLERANCE: f64 = 3e-4;
+
+/// How the compromise damping is chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Criterion {
+    /// Smallest worst-case N_MV over the three points and the speed range.
+    Minimax,
+    /// Smallest weighted sum over the points (weights for C, B1, B2) of the mean N_MV
+    /// over the speed range.
+    WeightedSum([f64; 3]),
+}
+
+impl Criterion {
+    /// Name used in files.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Criterion::Minimax => "minimax",
+            Criterion::WeightedSum(_) => "weighted_sum",
+        }
+    }
+}
+
+/// What the study computes, in user units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyConfig {
+    /// Speeds [km/h].
+    pub speeds_kmh: Grid,
+    /// Damping ratios zeta_c.
+    pub zetas: Grid,
+    /// Track quality.
+    pub track: TrackQuality,
+    /// Speed range [km/h] over which the compromise is chosen (inclusive).
+    pub compromise_range_kmh: (f64, f64),
+    /// Point weights of the weighted-sum criterion (C, B1, B2).
+    pub weights: [f64; 3],
+}
+
+impl Default for StudyConfig {
+    fn default() -> Self {
+        Self {
+            speeds_kmh: Grid::new(50.0, 300.0, 1.0).expect("valid default"),
+            zetas: Grid::new(0.05, 0.40, 0.01).expect("valid default"),
+            track: TrackQuality::Low,
+            compromise_range_kmh: (50.0, 300.0),
+            weights: [1.0, 1.0, 1.0],
+        }
+    }
+}
+
+impl StudyConfig {
+    /// Checks speeds, damping ratios, the compromise range and the weights.
+    pub fn validate(&self) -> Result<(), Error> {
+        Error::check(
+            "lowest speed [km/h]",
+            self.speeds_kmh.start,
+            Range::positive(),
+        )?;
+        Error::check("lowest zeta_c", self.zetas.start, Range::non_negative())?;
+        let (lo, hi) = self.compromise_range_kmh;
+        let speeds = self.speeds_kmh.values();
+        let inside = speeds
+            .iter()
+            .filter(|&&v| v >= lo - 1e-9 && v <= hi + 1e-9)
+            .count();
+        if inside == 0 {
+            return Err(Error::parameter(
+                "compromise speed range start [km/h]",
+                lo,
+                Range::closed(self.speeds_kmh.start, self.speeds_kmh.end)
+                    .describe("a range holding at least one study speed"),
+            ));
+        }
+        for (name, w) in ["weight C", "weight B1", "weight B2"]
+            .iter()
+            .zip(self.weights)
+        {
+            Error::check(name, w, Range::non_negative())?;
+        }
+        if self.weights.iter().sum::<f64>() <= 0.0 {
+            return Err(Error::parameter(
+                "weight C",
+                self.weights[0],
+                Range::positive().describe("weights with a positive sum"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The damping ratio that minimises N_MV at one speed and point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Optimum {
+    /// The minimiser, within [`ZETA_TOLERANCE`].
+    pub zeta_opt: f64,
+    /// N_MV at the minimiser.
+    pub n_mv_min: f64,
+    /// True when the minimum lies on an end of the damping range.
+    pub at_bound: bool,
+}
+
+/// The compromise damping and what it costs each point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compromise {
+    /// The criterion.
+    pub criterion: Criterion,
+    /// The compromise damping ratio.
+    pub zeta: f64,
+    /// The criterion's value at `zeta`.
+    pub value: f64,
+    /// Indices of the study speeds inside the compromise range.
+    pub speed_indices: Vec<usize>,
+    /// N_MV at `zeta`, `[speed in range][point]`.
+    pub n_mv: Vec<[f64; 3]>,
+}
+
+/// Everything the study computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    /// The configuration.
+    pub config: StudyConfig,
+    /// Speeds [km/h].
+    pub speeds_kmh: Vec<f64>,
+    /// Damping ratios.
+    pub zetas: Vec<f64>,
+    /// N_MV, `[speed][zeta][point]`.
+    pub n_mv: Vec<Vec<[f64; 3]>>,
+    /// Optimum per speed and point, `[speed][point]`.
+    pub optimum: Vec<[Optimum; 3]>,
+    /// Compromise by the minimax and the weighted-sum criteria.
+    pub compromises: Vec<Compromise>,
+}
+
+impl StudyResult {
+    /// Loss of `point` at speed index `i` under `compromise`, in percent of its optimum.
+    pub fn loss_percent(&self, compromise: &Compromise, k: usize, point: Point) -> f64 {
+        let i = compromise.speed_indices[k];
+        let p = point as usize;
+        100.0 * (compromise.n_mv[k][p] / self.optimum[i][p].n_mv_min - 1.0)
+    }
+}
+
+/// Runs the study. `progress(done, total)` is called as speeds are finished (from worker
+/// threads; it must be cheap and thread-safe).
+pub fn run(
+    model: &ComfortModel,
+    config: &StudyConfig,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<StudyResult, Error> {
+    config.validate()?;
+    let spectrum = TrackSpectrum::ore_b176(config.track);
+    let speeds_kmh = config.speeds_kmh.values();
+    let zetas = config.zetas.values();
+    let speeds: Vec<f64> = speeds_kmh.iter().map(|v| v / 3.6).collect();
+    let basis = model.speed_basis(&speeds, &spectrum);
+    let n_mv: Vec<Vec<[f64; 3]>> = model
+        .variances_on(&basis, &zetas)
+        .into_iter()
+        .map(|row| {
+            row.into_iter()
+                .map(|v| v.map(|s| n_mv_from_sigma(s.sqrt())))
+                .collect()
+        })
+        .collect();
+    let total = speeds.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let optimum: Vec<[Optimum; 3]> = speeds
+        .par_iter()
+        .zip(n_mv.par_iter())
+        .map(|(&v, row)| {
+            let slice = model.at_speed(v, &spectrum);
+            let result = Point::ALL.map(|point| {
+                let values: Vec<f64> = row.iter().map(|r| r[point as usize]).collect();
+                let (zeta_opt, n_mv_min) =
+                    refine_minimum(&zetas, &values, |z| slice.n_mv(z, point));
+                let at_bound = zeta_opt <= zetas[0] + ZETA_TOLERANCE
+                    || zeta_opt >= zetas[zetas.len() - 1] - ZETA_TOLERANCE;
+                Optimum {
+                    zeta_opt,
+                    n_mv_min,
+                    at_bound,
+                }
+            });
+            progress(
+                done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1,
+                total,
+            );
+            result
+        })
+        .collect();
+    let (lo, hi) = config.compromise_range_kmh;
+    let speed_indices: Vec<usize> = (0..speeds.len())
+        .filter(|&i| speeds_kmh[i] >= lo - 1e-9 && speeds_kmh[i] <= hi + 1e-9)
+        .collect();
+    let range_speeds: Vec<f64> = speed_indices.iter().map(|&i| speeds[i]).collect();
+    let range_basis = model.speed_basis(&range_speeds, &spectrum);
+    let compromises = [Criterion::Minimax, Criterion::WeightedSum(config.weights)]
+        .into_iter()
+        .map(|criterion| {
+            let evaluate = |table: &[[f64; 3]]| criterion_value(criterion, table);
+            let on_grid: Vec<f64> = zetas
+                .iter()
+                .enumerate()
+                .map(|(z, _)| {
+                    let table: Vec<[f64; 3]> = speed_indices.iter().map(|&i| n_mv[i][z]).collect();
+                    evaluate(&table)
+                })
+                .collect();
+            let at = |zeta: f64| -> Vec<[f64; 3]> {
+                model
+                    .variances_on(&range_basis, &[zeta])
+                    .into_iter()
+                    .map(|row| row[0].map(|s| n_mv_from_sigma(s.sqrt())))
+                    .collect()
+            };
+            let (zeta, value) = refine_minimum(&zetas, &on_grid, |z| evaluate(&at(z)));
+            Compromise {
+                criterion,
+                zeta,
+                value,
+                speed_indices: speed_indices.clone(),
+                n_mv: at(zeta),
+            }
+        })
+        .collect();
+    Ok(StudyResult {
+        config: config.clone(),
+        speeds_kmh,
+        zetas,
+        n_mv,
+        optimum,
+        compromises,
+    })
+}
+
+fn criterion_value(criterion: Criterion, table: &[[f64; 3]]) -> f64 {
+    match criterion {
+        Criterion::Minimax => table
+            .iter()
+            .flatten()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max),
+        Criterion::WeightedSum(w) => {
+            let n = table.len() as f64;
+            (0..3)
+                .map(|p| w[p] * table.iter().map(|r| r[p]).sum::<f64>() / n)
+                .sum::<f64>()
+                / w.iter().sum::<f64>()
+        }
+    }
+}
+
+/// Minimum of `f` near the grid minimum of `values` (sampled at `zetas`): Brent's method
+/// on the bracket formed by the grid neighbours of the smallest sample.
+fn refine_minimum(zetas: &[f64], values: &[f64], f: impl Fn(f64) -> f64) -> (f64, f64) {
+    let best = values
+        .iter()
+        .enumerate()
+        .fold(0, |bi, (i, &v)| if v < values[bi] { i } else { bi });
+    if zetas.len() < 2 {
+        return (zetas[0], values[0]);
+    }
+    let lo = zetas[best.saturating_sub(1)];
+    let hi = zetas[(best + 1).min(zetas.len() - 1)];
+    brent_minimize(f, lo, hi, ZETA_TOLERANCE)
+}
