@@ -4,7 +4,7 @@
 use nalgebra::{Complex, SMatrix, SVector};
 
 use crate::model::matrices::{Matrices, N_DOF, Vehicle, dof};
-use crate::model::state_space::{FirstOrder, N_STATES};
+use crate::model::state_space::N_STATES;
 
 /// The motion that carries most of a mode's kinetic energy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -113,15 +113,32 @@ fn shape_for(m: &Matrices, lambda: Complex<f64>) -> SVector<Complex<f64>, N_DOF>
     v_t.row(imin).transpose().map(|c| c.conj())
 }
 
+/// [[0, I], [-M^-1/2 K M^-1/2, -M^-1/2 C M^-1/2]]: the same eigenvalues as the
+/// first-order form of [`crate::model::state_space`], but with entries of the size of
+/// omega^2 instead of spanning 1/m_c to k_mc, so the eigenvalues come out accurate to
+/// round-off instead of to about 1e-6.
+fn mass_normalised_state_matrix(m: &Matrices) -> SMatrix<f64, N_STATES, N_STATES> {
+    let s = m.mass.diagonal().map(|v| 1.0 / v.sqrt());
+    let scale = |a: &SMatrix<f64, N_DOF, N_DOF>| {
+        SMatrix::<f64, N_DOF, N_DOF>::from_fn(|i, j| s[i] * a[(i, j)] * s[j])
+    };
+    let mut a = SMatrix::<f64, N_STATES, N_STATES>::zeros();
+    a.fixed_view_mut::<N_DOF, N_DOF>(0, N_DOF)
+        .fill_with_identity();
+    a.fixed_view_mut::<N_DOF, N_DOF>(N_DOF, 0)
+        .copy_from(&(-scale(&m.stiffness)));
+    a.fixed_view_mut::<N_DOF, N_DOF>(N_DOF, N_DOF)
+        .copy_from(&(-scale(&m.damping)));
+    a
+}
+
 /// All 7 modes of the vehicle with the given matrices, by increasing frequency.
 ///
 /// Oscillatory modes come as complex-conjugate eigenvalue pairs of the first-order
 /// system; an overdamped mode appears as two real eigenvalues with the same dominant
 /// motion, and is reported with omega_n = sqrt(l1 l2), zeta = -(l1 + l2) / (2 omega_n).
-pub fn modes(vehicle: &Vehicle, matrices: &Matrices) -> Vec<Mode> {
-    let fo = FirstOrder::new(vehicle, matrices);
-    let a: SMatrix<f64, N_STATES, N_STATES> = fo.a;
-    let eig = a.complex_eigenvalues();
+pub fn modes(_vehicle: &Vehicle, matrices: &Matrices) -> Vec<Mode> {
+    let eig = mass_normalised_state_matrix(matrices).complex_eigenvalues();
     let mut modes = Vec::with_capacity(N_DOF);
     let mut real_roots: Vec<(f64, Motion, [f64; N_DOF])> = Vec::new();
     let describe = |lambda: Complex<f64>| {
