@@ -5,6 +5,18 @@
 /// `f` should be unimodal on the interval; the result is then within `tol` of the
 /// minimiser, or at an end of the interval if the minimum lies on it.
 pub fn brent_minimize(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> (f64, f64) {
+    let (f_lo, f_hi) = (f(lo), f(hi));
+    brent_minimize_with_ends(f, (lo, f_lo), (hi, f_hi), tol)
+}
+
+/// [`brent_minimize`] when f is already known at the ends of the interval (as on a
+/// sampled grid), saving two evaluations.
+pub fn brent_minimize_with_ends(
+    f: impl Fn(f64) -> f64,
+    (lo, f_lo): (f64, f64),
+    (hi, f_hi): (f64, f64),
+    tol: f64,
+) -> (f64, f64) {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 - sqrt 5) / 2
     let (mut a, mut b) = (lo.min(hi), lo.max(hi));
     let mut x = a + GOLDEN * (b - a);
@@ -70,12 +82,16 @@ pub fn brent_minimize(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> (f6
             }
         }
     }
-    // The interior search cannot return an end point; check them for boundary minima.
-    let (flo, fhi) = (f(lo.min(hi)), f(lo.max(hi)));
-    if flo < fx && flo <= fhi {
-        (lo.min(hi), flo)
-    } else if fhi < fx {
-        (lo.max(hi), fhi)
+    // The interior search cannot return an end point; compare with the ends.
+    let ((a0, fa0), (b0, fb0)) = if lo <= hi {
+        ((lo, f_lo), (hi, f_hi))
+    } else {
+        ((hi, f_hi), (lo, f_lo))
+    };
+    if fa0 < fx && fa0 <= fb0 {
+        (a0, fa0)
+    } else if fb0 < fx {
+        (b0, fb0)
     } else {
         (x, fx)
     }

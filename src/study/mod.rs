@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use crate::comfort::{ComfortModel, n_mv_from_sigma};
 use crate::error::{Error, Range};
 use crate::model::points::Point;
-use crate::optimize::brent_minimize;
+use crate::optimize::brent_minimize_with_ends;
 use crate::track::{TrackQuality, TrackSpectrum};
 
 pub use grid::Grid;
@@ -277,7 +277,12 @@ fn refine_minimum(zetas: &[f64], values: &[f64], f: impl Fn(f64) -> f64) -> (f64
     if zetas.len() < 2 {
         return (zetas[0], values[0]);
     }
-    let lo = zetas[best.saturating_sub(1)];
-    let hi = zetas[(best + 1).min(zetas.len() - 1)];
-    brent_minimize(f, lo, hi, ZETA_TOLERANCE)
+    let lo = best.saturating_sub(1);
+    let hi = (best + 1).min(zetas.len() - 1);
+    brent_minimize_with_ends(
+        f,
+        (zetas[lo], values[lo]),
+        (zetas[hi], values[hi]),
+        ZETA_TOLERANCE,
+    )
 }
