@@ -58,6 +58,12 @@ pub fn axle_offsets_m(vehicle: &Vehicle) -> [f64; N_AXLES] {
     vehicle.params.axle_positions_m().map(|x| half_length - x)
 }
 
+/// Time by which each axle leads the carbody centre over the same track point at speed V,
+/// tau_j = d_j / V [s] (the spec's tau).
+pub fn axle_delays_s(vehicle: &Vehicle, speed_m_per_s: f64) -> [f64; N_AXLES] {
+    axle_offsets_m(vehicle).map(|d| d / speed_m_per_s)
+}
+
 /// Acceleration at `point` per unit *track* irregularity of circular frequency omega at
 /// speed V: sum_j H_j e^{i omega d_j / V} (the geometric filter of the axle spacing).
 pub fn acceleration_response(
