@@ -18,6 +18,7 @@ pub mod frf;
 pub mod model;
 pub mod optimize;
 pub mod quadrature;
+pub mod report;
 pub mod study;
 pub mod track;
 

@@ -16,11 +16,15 @@ pub struct Grid {
 impl Grid {
     /// A checked grid. A single value is `start == end` (any positive step).
     pub fn new(start: f64, end: f64, step: f64) -> Result<Self, Error> {
-        Error::check("grid start", start, Range::closed(f64::MIN, f64::MAX))?;
+        Error::check(
+            "grid start",
+            start,
+            Range::closed(f64::NEG_INFINITY, f64::INFINITY),
+        )?;
         Error::check(
             "grid end",
             end,
-            Range::closed(start, f64::MAX).describe("at least the start"),
+            Range::closed(start, f64::INFINITY).describe("at least the start"),
         )?;
         Error::check("grid step", step, Range::positive())?;
         let n = (end - start) / step;

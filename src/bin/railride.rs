@@ -1,0 +1,312 @@
+//! The `railride` command: modal analysis, comfort at one operating point, and the full
+//! damping study. Parsing and printing only; the work is in the library.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{CommandFactory, Parser, Subcommand, error::ErrorKind};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use railride::comfort::ComfortModel;
+use railride::error::Range;
+use railride::model::modes::modes;
+use railride::report::{self, StagedOutput};
+use railride::study::{self, Grid, StudyConfig};
+use railride::track::{TrackQuality, TrackSpectrum};
+use railride::{Error, Vehicle, VehicleParams};
+
+/// Largest speed x damping grid the study accepts: about 200 MB of comfort.csv.
+const MAX_GRID_POINTS: usize = 2_000_000;
+
+#[derive(Parser)]
+#[command(
+    name = "railride",
+    version,
+    about = "Vertical ride comfort (EN 12299 N_MV) of a railway coach with a flexible carbody",
+    after_help = "Exit status: 0 on success, 2 for a bad command line, 1 for a bad parameter \
+                  file or a failure while computing or writing."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Natural frequencies, damping ratios and dominant motions of the 7 modes.
+    Modes {
+        /// Secondary vertical damping ratio zeta_c.
+        #[arg(long, default_value_t = 0.15, value_parser = parse_zeta, allow_negative_numbers = true)]
+        zeta: f64,
+        #[command(flatten)]
+        params: ParamsArg,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// N_MV at the carbody centre (C) and above the bogies (B1, B2) at one speed and damping.
+    Comfort {
+        /// Running speed [km/h].
+        #[arg(long, value_parser = parse_speed, allow_negative_numbers = true)]
+        speed_kmh: f64,
+        /// Secondary vertical damping ratio zeta_c.
+        #[arg(long, value_parser = parse_zeta, allow_negative_numbers = true)]
+        zeta: f64,
+        #[command(flatten)]
+        track: TrackArg,
+        #[command(flatten)]
+        params: ParamsArg,
+        /// Print a JSON object instead of one `point value` line per point.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Sweep speed x damping ratio; optimum and compromise damping; CSV files and SVG figures.
+    Study {
+        /// Speeds [km/h], start:end:step (inclusive).
+        #[arg(long, default_value = "50:300:1", allow_hyphen_values = true)]
+        speeds: Grid,
+        /// Damping ratios zeta_c, start:end:step (inclusive).
+        #[arg(long, default_value = "0.05:0.40:0.01", allow_hyphen_values = true)]
+        zetas: Grid,
+        #[command(flatten)]
+        track: TrackArg,
+        /// Output directory (created if missing).
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+        #[command(flatten)]
+        params: ParamsArg,
+        /// Speed range [km/h] of the compromise damping, low:high (inclusive).
+        #[arg(long, default_value = "50:300", value_parser = parse_speed_range, allow_hyphen_values = true)]
+        compromise_range: (f64, f64),
+        /// Weights of C, B1, B2 in the weighted-sum compromise criterion.
+        #[arg(long, default_value = "1,1,1", value_parser = parse_weights, allow_hyphen_values = true)]
+        weights: [f64; 3],
+    },
+    /// Print the vehicle parameters as JSON (the defaults, or a checked --params file): a
+    /// starting point for your own parameter file.
+    Params {
+        #[command(flatten)]
+        params: ParamsArg,
+    },
+}
+
+#[derive(clap::Args)]
+struct ParamsArg {
+    /// JSON file of vehicle parameters; missing fields keep the reference coach's values.
+    #[arg(long = "params", value_name = "FILE")]
+    file: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct TrackArg {
+    /// Track quality: low, high, or the ORE B176 roughness A [rad m].
+    #[arg(long, default_value = "low")]
+    track: TrackQuality,
+}
+
+fn parse_zeta(s: &str) -> Result<f64, String> {
+    let z: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    ComfortModel::check_zeta(z).map_err(|e| e.to_string())
+}
+
+fn parse_speed(s: &str) -> Result<f64, String> {
+    let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    Error::check("speed [km/h]", v, Range::positive()).map_err(|e| e.to_string())
+}
+
+fn parse_speed_range(s: &str) -> Result<(f64, f64), String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [lo, hi] = parts.as_slice() else {
+        return Err(format!("`{s}`: expected low:high in km/h"));
+    };
+    let (lo, hi) = (parse_speed(lo)?, parse_speed(hi)?);
+    Error::check(
+        "compromise speed range end [km/h]",
+        hi,
+        Range::closed(lo, f64::INFINITY).describe("at least the start of the range"),
+    )
+    .map_err(|e| e.to_string())?;
+    Ok((lo, hi))
+}
+
+fn parse_weights(s: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let [c, b1, b2] = parts.as_slice() else {
+        return Err(format!("`{s}`: expected three weights w_C,w_B1,w_B2"));
+    };
+    let mut weights = [0.0; 3];
+    for ((w, text), name) in weights.iter_mut().zip([c, b1, b2]).zip(["C", "B1", "B2"]) {
+        let value: f64 = text
+            .trim()
+            .parse()
+            .map_err(|_| format!("weight of {name}: `{text}` is not a number"))?;
+        *w = Error::check(&format!("weight {name}"), value, Range::non_negative())
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(weights)
+}
+
+/// A failure after the command line was accepted (exit status 1).
+struct Failure(String);
+
+impl<E: std::fmt::Display> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Failure(e.to_string())
+    }
+}
+
+fn load_params(arg: &ParamsArg) -> Result<VehicleParams, Failure> {
+    let Some(path) = &arg.file else {
+        return Ok(VehicleParams::default());
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        Failure(format!(
+            "cannot read parameter file {}: {e}",
+            path.display()
+        ))
+    })?;
+    VehicleParams::from_json(&text).map_err(|e| Failure(format!("{}: {e}", path.display())))
+}
+
+/// Writes to stdout. A closed pipe (`railride modes | head -1`) is the reader's choice,
+/// not an error; `print!` would panic on it.
+fn emit(text: &str) -> Result<(), Failure> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Failure(format!("writing to stdout: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// A usage error found after parsing (a combination of arguments): clap's format, exit 2.
+fn usage_error(message: impl std::fmt::Display) -> ! {
+    Cli::command()
+        .error(ErrorKind::ValueValidation, message)
+        .exit()
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(command: Command) -> Result<(), Failure> {
+    match command {
+        Command::Modes { zeta, params, json } => {
+            let vehicle = Vehicle::new(&load_params(&params)?)?;
+            let list = modes(&vehicle, &vehicle.matrices_for_zeta(zeta));
+            if json {
+                emit(&(report::modes_json(zeta, &list) + "\n"))?;
+            } else {
+                emit(&report::modes_table(&list))?;
+            }
+        }
+        Command::Comfort {
+            speed_kmh,
+            zeta,
+            track,
+            params,
+            json,
+        } => {
+            let vehicle = Vehicle::new(&load_params(&params)?)?;
+            let spectrum = TrackSpectrum::ore_b176(track.track);
+            let n_mv = ComfortModel::standard(&vehicle).n_mv(speed_kmh / 3.6, zeta, &spectrum);
+            if json {
+                let text = report::comfort_json(speed_kmh, zeta, spectrum.roughness_rad_m, n_mv);
+                emit(&(text + "\n"))?;
+            } else {
+                emit(&report::comfort_lines(n_mv))?;
+            }
+        }
+        Command::Study {
+            speeds,
+            zetas,
+            track,
+            out,
+            params,
+            compromise_range,
+            weights,
+        } => {
+            let config = StudyConfig {
+                speeds_kmh: speeds,
+                zetas,
+                track: track.track,
+                compromise_range_kmh: compromise_range,
+                weights,
+            };
+            check_study(&config);
+            let vehicle = Vehicle::new(&load_params(&params)?)?;
+            study(&vehicle, &config, &out)?;
+        }
+        Command::Params { params } => emit(&(load_params(&params)?.to_json() + "\n"))?,
+    }
+    Ok(())
+}
+
+/// Everything about the study's arguments that clap cannot check one value at a time.
+fn check_study(config: &StudyConfig) {
+    for zeta in [config.zetas.start, config.zetas.end] {
+        if let Err(e) = ComfortModel::check_zeta(zeta) {
+            usage_error(format!("--zetas: {e}"));
+        }
+    }
+    if let Err(e) = config.validate() {
+        usage_error(e);
+    }
+    let points = config.speeds_kmh.len() * config.zetas.len();
+    if points > MAX_GRID_POINTS {
+        usage_error(format!(
+            "the study grid has {} speeds x {} damping ratios = {points} points; \
+             at most {MAX_GRID_POINTS} are allowed",
+            config.speeds_kmh.len(),
+            config.zetas.len()
+        ));
+    }
+}
+
+fn study(vehicle: &Vehicle, config: &StudyConfig, out: &Path) -> Result<(), Failure> {
+    // Before the work: an unusable output directory is reported at once.
+    let staged = StagedOutput::new(out)?;
+    let model = ComfortModel::standard(vehicle);
+    let bar = progress_bar(config.speeds_kmh.len());
+    let result = study::run(&model, config, &|done, _total| {
+        bar.set_position(done as u64)
+    });
+    bar.finish_and_clear();
+    let result = result?;
+    let written = report::write_study(&result, staged)?;
+    emit(&report::tables::summary(&result))?;
+    emit(&format!(
+        "wrote {} files to {}\n",
+        written.len(),
+        out.display()
+    ))
+}
+
+/// A bar on stderr when it is a terminal; hidden when piped, so logs stay clean.
+fn progress_bar(total: usize) -> ProgressBar {
+    let target = if std::io::stderr().is_terminal() {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(Some(total as u64), target);
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed:>4} [{bar:40}] {pos}/{len} speeds")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar
+}
