@@ -101,7 +101,7 @@ struct ParamsArg {
 #[derive(clap::Args)]
 struct TrackArg {
     /// Track quality: low, high, or the ORE B176 roughness A [rad m].
-    #[arg(long, default_value = "low")]
+    #[arg(long, default_value = "low", allow_hyphen_values = true)]
     track: TrackQuality,
 }
 

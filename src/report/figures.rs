@@ -37,6 +37,8 @@ struct Panel {
     title: String,
     y_label: &'static str,
     series: Vec<Series>,
+    /// Where the curves leave room: N_MV grows with speed, so its legends go top left.
+    legend: SeriesLabelPosition,
 }
 
 const SPEED_LABEL: &str = "speed [km/h]";
@@ -85,6 +87,7 @@ fn render(panels: &[Panel]) -> Result<String, ReportError> {
             chart
                 .configure_mesh()
                 .x_desc(SPEED_LABEL)
+                .x_label_formatter(&|v| format!("{v:.0}"))
                 .y_desc(panel.y_label)
                 .draw()
                 .map_err(plot_error)?;
@@ -119,7 +122,7 @@ fn render(panels: &[Panel]) -> Result<String, ReportError> {
                 .configure_series_labels()
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
+                .position(panel.legend.clone())
                 .draw()
                 .map_err(plot_error)?;
         }
@@ -152,6 +155,7 @@ pub fn n_mv_against_speed(result: &StudyResult) -> Result<String, ReportError> {
         .map(|&point| Panel {
             title: format!("N_MV at {point}"),
             y_label: "N_MV",
+            legend: SeriesLabelPosition::UpperLeft,
             series: shown
                 .iter()
                 .map(|&z| Series {
@@ -186,6 +190,7 @@ pub fn optimal_zeta(result: &StudyResult) -> Result<String, ReportError> {
     render(&[Panel {
         title: "Damping ratio that minimises N_MV".into(),
         y_label: "zeta_opt",
+        legend: SeriesLabelPosition::UpperRight,
         series: per_point(result, |i, p| result.optimum[i][p].zeta_opt),
     }])
 }
@@ -195,6 +200,7 @@ pub fn minimum_n_mv(result: &StudyResult) -> Result<String, ReportError> {
     render(&[Panel {
         title: "Minimum N_MV (each point at its own optimal damping)".into(),
         y_label: "N_MV min",
+        legend: SeriesLabelPosition::UpperLeft,
         series: per_point(result, |i, p| result.optimum[i][p].n_mv_min),
     }])
 }
@@ -211,6 +217,7 @@ pub fn compromise(result: &StudyResult) -> Result<String, ReportError> {
                     title: format!("N_MV at {point}"),
                     y_label: "N_MV",
                     series: Vec::new(),
+                    legend: SeriesLabelPosition::UpperLeft,
                 };
             };
             let mut series = vec![Series {
@@ -236,6 +243,7 @@ pub fn compromise(result: &StudyResult) -> Result<String, ReportError> {
                 title: format!("N_MV at {point}: compromise damping against the optimum"),
                 y_label: "N_MV",
                 series,
+                legend: SeriesLabelPosition::UpperLeft,
             }
         })
         .collect();

@@ -62,7 +62,15 @@ impl StagedOutput {
     }
 
     /// Renames every temporary to its final name; returns the final paths in staging order.
+    /// A directory in the way of a final name is found before anything is renamed, so
+    /// that the set is not left half old, half new for that reason.
     pub fn commit(mut self) -> Result<Vec<PathBuf>, ReportError> {
+        if let Some((_, target)) = self.pending.iter().find(|(_, t)| t.is_dir()) {
+            return Err(ReportError::io(
+                target,
+                std::io::Error::other("is a directory; the output file cannot replace it"),
+            ));
+        }
         let mut done = Vec::with_capacity(self.pending.len());
         while !self.pending.is_empty() {
             let (temporary, target) = self.pending.remove(0);
