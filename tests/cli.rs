@@ -548,3 +548,68 @@ fn a_single_point_study_still_plots() {
     }
     fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_default_study_runs_the_library_default_grid() {
+    let dir = scratch("default");
+    let out = dir.join("results");
+    let o = railride(&["study", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let config = railride::study::StudyConfig::default();
+    let (speeds, zetas) = (config.speeds_kmh.values(), config.zetas.values());
+    let comfort = read_csv(&out.join("comfort.csv"), "speed_kmh,zeta,point,n_mv");
+    assert_eq!(comfort.len(), speeds.len() * zetas.len() * 3);
+    assert_eq!(num(&comfort[0][0]), speeds[0]);
+    assert_eq!(num(&comfort[0][1]), zetas[0]);
+    let last = comfort.last().unwrap();
+    assert_eq!(num(&last[0]), speeds[speeds.len() - 1]);
+    assert_eq!(num(&last[1]), zetas[zetas.len() - 1]);
+    // Every grid zeta prints as written: 0.08, not 0.08000000000000002.
+    assert!(
+        comfort.iter().all(|r| r[1].len() <= 4),
+        "zeta columns as given by the grid"
+    );
+    let (lo, hi) = config.compromise_range_kmh;
+    let in_range = speeds.iter().filter(|&&v| v >= lo && v <= hi).count();
+    let compromise = read_csv(
+        &out.join("compromise.csv"),
+        "criterion,zeta_c,speed_kmh,point,n_mv,n_mv_min,loss_percent",
+    );
+    assert_eq!(compromise.len(), 2 * in_range * 3);
+    assert_no_temporaries(&out);
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_optimum_on_the_grid_bound_is_noted() {
+    // At C and 200 km/h N_MV rises over 0.30..0.40 (checked with the library), so the
+    // minimiser is stopped by the lower end of this grid.
+    let params = VehicleParams::default();
+    let at = |z| library_n_mv(&params, 200.0, z, TrackQuality::Low)[Point::C as usize];
+    assert!(at(0.30) < at(0.35) && at(0.35) < at(0.40));
+    let dir = scratch("bound");
+    let out = dir.join("out");
+    let o = railride(&[
+        "study",
+        "--speeds",
+        "200",
+        "--zetas",
+        "0.3:0.4:0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains(
+            "note: at C the optimum lies on the lower end of the damping grid (zeta = 0.3)"
+        ),
+        "{text}"
+    );
+    let optimum = read_csv(
+        &out.join("optimum.csv"),
+        "speed_kmh,point,zeta_opt,n_mv_min",
+    );
+    assert!((num(&optimum[0][2]) - 0.3).abs() < 1e-3, "{:?}", optimum[0]);
+    fs::remove_dir_all(&dir).unwrap();
+}

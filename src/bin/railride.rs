@@ -37,7 +37,7 @@ enum Command {
     /// Natural frequencies, damping ratios and dominant motions of the 7 modes.
     Modes {
         /// Secondary vertical damping ratio zeta_c.
-        #[arg(long, default_value_t = 0.15, value_parser = parse_zeta, allow_negative_numbers = true)]
+        #[arg(long, value_name = "Z", default_value_t = 0.15, value_parser = parse_zeta, allow_negative_numbers = true)]
         zeta: f64,
         #[command(flatten)]
         params: ParamsArg,
@@ -48,10 +48,10 @@ enum Command {
     /// N_MV at the carbody centre (C) and above the bogies (B1, B2) at one speed and damping.
     Comfort {
         /// Running speed [km/h].
-        #[arg(long, value_parser = parse_speed, allow_negative_numbers = true)]
+        #[arg(long, value_name = "V", value_parser = parse_speed, allow_negative_numbers = true)]
         speed_kmh: f64,
         /// Secondary vertical damping ratio zeta_c.
-        #[arg(long, value_parser = parse_zeta, allow_negative_numbers = true)]
+        #[arg(long, value_name = "Z", value_parser = parse_zeta, allow_negative_numbers = true)]
         zeta: f64,
         #[command(flatten)]
         track: TrackArg,
@@ -64,23 +64,33 @@ enum Command {
     /// Sweep speed x damping ratio; optimum and compromise damping; CSV files and SVG figures.
     Study {
         /// Speeds [km/h], start:end:step (inclusive).
-        #[arg(long, default_value = "50:300:1", allow_hyphen_values = true)]
+        #[arg(
+            long,
+            value_name = "START:END:STEP",
+            default_value = "50:300:1",
+            allow_hyphen_values = true
+        )]
         speeds: Grid,
         /// Damping ratios zeta_c, start:end:step (inclusive).
-        #[arg(long, default_value = "0.05:0.40:0.01", allow_hyphen_values = true)]
+        #[arg(
+            long,
+            value_name = "START:END:STEP",
+            default_value = "0.05:0.40:0.01",
+            allow_hyphen_values = true
+        )]
         zetas: Grid,
         #[command(flatten)]
         track: TrackArg,
         /// Output directory (created if missing).
-        #[arg(long, default_value = "results")]
+        #[arg(long, value_name = "DIR", default_value = "results")]
         out: PathBuf,
         #[command(flatten)]
         params: ParamsArg,
         /// Speed range [km/h] of the compromise damping, low:high (inclusive).
-        #[arg(long, default_value = "50:300", value_parser = parse_speed_range, allow_hyphen_values = true)]
+        #[arg(long, value_name = "LOW:HIGH", default_value = "50:300", value_parser = parse_speed_range, allow_hyphen_values = true)]
         compromise_range: (f64, f64),
         /// Weights of C, B1, B2 in the weighted-sum compromise criterion.
-        #[arg(long, default_value = "1,1,1", value_parser = parse_weights, allow_hyphen_values = true)]
+        #[arg(long, value_name = "W_C,W_B1,W_B2", default_value = "1,1,1", value_parser = parse_weights, allow_hyphen_values = true)]
         weights: [f64; 3],
     },
     /// Print the vehicle parameters as JSON (the defaults, or a checked --params file): a
@@ -101,7 +111,12 @@ struct ParamsArg {
 #[derive(clap::Args)]
 struct TrackArg {
     /// Track quality: low, high, or the ORE B176 roughness A [rad m].
-    #[arg(long, default_value = "low", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "low|high|A",
+        default_value = "low",
+        allow_hyphen_values = true
+    )]
     track: TrackQuality,
 }
 
