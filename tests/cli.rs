@@ -310,47 +310,33 @@ fn assert_fails(tag: &str, args: &[&str], code: i32, needle: &str) {
     let dir = scratch(tag);
     let out = dir.join("out");
     let out_arg = out.to_str().unwrap().to_string();
-    let mut all: Vec<&str> = args.to_vec();
+    // A study writes into `out`, on a small grid unless the test gives its own.
+    let mut args: Vec<&str> = args.to_vec();
     if args[0] == "study" {
-        all.extend([
-            "--out",
-            &out_arg,
-            "--speeds",
-            "100:120:10",
-            "--zetas",
-            "0.1:0.2:0.1",
-        ]);
-    }
-    // Later occurrences would clash with clap's single-value check, so the given ones win:
-    // drop the defaults above when the test overrides them.
-    let mut seen = std::collections::HashSet::new();
-    let mut deduped = Vec::new();
-    let mut i = 0;
-    while i < all.len() {
-        if all[i].starts_with("--") && i + 1 < all.len() && !all[i + 1].starts_with("--") {
-            if seen.insert(all[i]) {
-                deduped.extend([all[i], all[i + 1]]);
+        for (flag, value) in [
+            ("--out", out_arg.as_str()),
+            ("--speeds", "100:120:10"),
+            ("--zetas", "0.1:0.2:0.1"),
+        ] {
+            if !args.contains(&flag) {
+                args.extend([flag, value]);
             }
-            i += 2;
-        } else {
-            deduped.push(all[i]);
-            i += 1;
         }
     }
-    let o = railride(&deduped);
+    let o = railride(&args);
     let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(code), "{deduped:?}: {err}");
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
     assert!(
         err.contains(needle),
-        "{deduped:?}: stderr should name `{needle}`: {err}"
+        "{args:?}: stderr should name `{needle}`: {err}"
     );
     assert!(err.starts_with("error: "), "{err}");
-    assert_eq!(stdout(&o), "", "nothing on stdout for {deduped:?}");
+    assert_eq!(stdout(&o), "", "nothing on stdout for {args:?}");
     if out.exists() {
         assert_eq!(
             fs::read_dir(&out).unwrap().count(),
             0,
-            "{deduped:?} wrote files"
+            "{args:?} wrote files"
         );
     }
     fs::remove_dir_all(&dir).unwrap();

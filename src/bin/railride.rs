@@ -199,9 +199,14 @@ fn emit(text: &str) -> Result<(), Failure> {
     }
 }
 
-/// A usage error found after parsing (a combination of arguments): clap's format, exit 2.
+/// A usage error found after parsing (a combination of arguments): clap's format and
+/// exit status 2, with the usage line of the study.
 fn usage_error(message: impl std::fmt::Display) -> ! {
-    Cli::command()
+    let mut command = Cli::command();
+    command.build();
+    command
+        .find_subcommand_mut("study")
+        .expect("the study subcommand exists")
         .error(ErrorKind::ValueValidation, message)
         .exit()
 }
