@@ -12,7 +12,7 @@
 //! formula with a 2 x 2 solve. Speed enters only through the track density and the
 //! axle phases e^{i omega d_j / V}; expanding |sum_j H_j e^{i omega d_j/V}|^2 into
 //! pairs turns a whole speed x damping grid into one matrix product
-//! (see [`ComfortModel::sweep`]).
+//! (see [`ComfortModel::sweep_variances`]).
 
 use nalgebra::{DMatrix, SMatrix};
 use rayon::prelude::*;

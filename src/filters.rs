@@ -146,23 +146,23 @@ impl TransferFunction {
 
 /// The EN 12299 filter constants used here (spec section 7).
 pub mod constants {
-    /// W_a lower band limit [Hz].
+    /// W_a lower band limit \[Hz\].
     pub const F1_HZ: f64 = 0.4;
-    /// W_a upper band limit [Hz].
+    /// W_a upper band limit \[Hz\].
     pub const F2_HZ: f64 = 100.0;
     /// W_a quality factor.
     pub const Q1: f64 = 0.71;
-    /// W_b numerator first-order corner [Hz].
+    /// W_b numerator first-order corner \[Hz\].
     pub const F3_HZ: f64 = 16.0;
-    /// W_b denominator corner [Hz].
+    /// W_b denominator corner \[Hz\].
     pub const F4_HZ: f64 = 16.0;
     /// W_b quality factor of f4.
     pub const Q2: f64 = 0.63;
-    /// W_b numerator second-order corner [Hz].
+    /// W_b numerator second-order corner \[Hz\].
     pub const F5_HZ: f64 = 2.5;
     /// W_b numerator quality factor (missing in the source; 0.8).
     pub const Q3: f64 = 0.8;
-    /// W_b denominator corner [Hz].
+    /// W_b denominator corner \[Hz\].
     pub const F6_HZ: f64 = 4.0;
     /// W_b quality factor of f6.
     pub const Q4: f64 = 0.8;

@@ -51,7 +51,7 @@ pub fn acceleration_per_axle(
 }
 
 /// Distance of each axle ahead of the carbody centre, d = [a_c + a_b, a_c - a_b,
-/// -(a_c - a_b), -(a_c + a_b)] [m]: axle j meets a track point d_j / V earlier than the
+/// -(a_c - a_b), -(a_c + a_b)] \[m\]: axle j meets a track point d_j / V earlier than the
 /// centre does.
 pub fn axle_offsets_m(vehicle: &Vehicle) -> [f64; N_AXLES] {
     let half_length = 0.5 * vehicle.params.carbody_length_m;
@@ -59,7 +59,7 @@ pub fn axle_offsets_m(vehicle: &Vehicle) -> [f64; N_AXLES] {
 }
 
 /// Time by which each axle leads the carbody centre over the same track point at speed V,
-/// tau_j = d_j / V [s] (the spec's tau).
+/// tau_j = d_j / V \[s\] (the spec's tau).
 pub fn axle_delays_s(vehicle: &Vehicle, speed_m_per_s: f64) -> [f64; N_AXLES] {
     axle_offsets_m(vehicle).map(|d| d / speed_m_per_s)
 }

@@ -9,6 +9,20 @@
 //! The crate is layered in one direction: [`model`] (pure physics) is used by the
 //! frequency-domain analysis ([`frf`], [`comfort`], [`study`]) and by the time-domain
 //! stepping that the FMU exposes through its C ABI.
+//!
+//! ```
+//! use railride::comfort::ComfortModel;
+//! use railride::track::{TrackQuality, TrackSpectrum};
+//! use railride::{Vehicle, VehicleParams};
+//!
+//! let vehicle = Vehicle::new(&VehicleParams::default())?;
+//! let model = ComfortModel::standard(&vehicle);
+//! let low_quality = TrackSpectrum::ore_b176(TrackQuality::Low);
+//! // N_MV at C, B1, B2 at 200 km/h with a secondary damping ratio of 0.15
+//! let [c, b1, b2] = model.n_mv(200.0 / 3.6, 0.15, &low_quality);
+//! assert!(c < b1 && c < b2, "the centre rides best");
+//! # Ok::<(), railride::Error>(())
+//! ```
 #![deny(missing_docs)]
 
 pub mod comfort;

@@ -25,17 +25,17 @@ pub type InputMatrix = SMatrix<f64, N_DOF, N_AXLES>;
 
 /// Index of each coordinate in p.
 pub mod dof {
-    /// Carbody bounce [m].
+    /// Carbody bounce \[m\].
     pub const Z_C: usize = 0;
-    /// Carbody pitch, nose up [rad].
+    /// Carbody pitch, nose up \[rad\].
     pub const TH_C: usize = 1;
-    /// Bending modal coordinate [m].
+    /// Bending modal coordinate \[m\].
     pub const T_C: usize = 2;
-    /// Bounce of bogie i (0: front, 1: rear) [m].
+    /// Bounce of bogie i (0: front, 1: rear) \[m\].
     pub const fn z_b(bogie: usize) -> usize {
         3 + 2 * bogie
     }
-    /// Pitch of bogie i (0: front, 1: rear) [rad].
+    /// Pitch of bogie i (0: front, 1: rear) \[rad\].
     pub const fn th_b(bogie: usize) -> usize {
         4 + 2 * bogie
     }

@@ -51,7 +51,7 @@ impl std::fmt::Display for Motion {
 /// One mode of the damped system.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mode {
-    /// Undamped natural frequency |lambda| / 2 pi [Hz].
+    /// Undamped natural frequency |lambda| / 2 pi \[Hz\].
     pub frequency_hz: f64,
     /// Damping ratio -Re(lambda) / |lambda|.
     pub damping_ratio: f64,

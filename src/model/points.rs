@@ -26,7 +26,7 @@ impl Point {
         }
     }
 
-    /// Position along the carbody from its front end [m].
+    /// Position along the carbody from its front end \[m\].
     pub fn position_m(self, vehicle: &Vehicle) -> f64 {
         let p = &vehicle.params;
         match self {
