@@ -236,6 +236,9 @@ fn responses_are_mirror_symmetric() {
     {
         assert!((d - e).abs() < 1e-12);
     }
+    // tau = [a_c + a_b, a_c - a_b, -(a_c - a_b), -(a_c + a_b)] / V
+    let tau = axle_delays_s(&v, 50.0);
+    assert!((tau[0] - 10.78 / 50.0).abs() < 1e-14 && (tau[2] + 8.22 / 50.0).abs() < 1e-14);
 }
 
 // ---------- comfort integral ----------
