@@ -1,3 +1,6 @@
+// Matrix entries are compared by (row, column) index, which reads clearer than iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::*;
 use crate::track::psd::TrackQuality;
 
