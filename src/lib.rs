@@ -15,6 +15,7 @@ pub mod error;
 pub mod filters;
 pub mod model;
 pub mod quadrature;
+pub mod ride;
 pub mod snapshot;
 pub mod track;
 

@@ -1,0 +1,243 @@
+//! Online EN 12299 comfort statistics of one weighted acceleration a_w (spec section 8).
+//!
+//! Fed one sample per time step h, it keeps:
+//! - `rms5`: the rms of a_w over the last completed 5 s block;
+//! - `N_MV`: the standard method, 6 a_95, with a_95 the 95th percentile of all completed
+//!   block rms values so far (the standard evaluates 60 blocks, 5 minutes);
+//! - `N_gauss`: the Gaussian estimate the frequency-domain study uses,
+//!   6 Phi^-1(0.95) sigma, with sigma the running rms of every sample so far.
+//!
+//! Timing. Sample i (counting from 0) stands for a_w over [i h, (i + 1) h) (a
+//! zero-order hold), and block b is [5 b, 5 (b + 1)) s. When h divides 5 s (5 / h within
+//! 1e-9 relative of an integer n) a block is exactly n samples and its mean square is
+//! their plain mean. Otherwise the sample that straddles a boundary is split between the
+//! two blocks in proportion to the time it spends in each, so block boundaries stay at
+//! exact multiples of 5 s for any step; positions are counted in samples (exact
+//! integers) so no time drift accumulates.
+//!
+//! Percentile. Linear interpolation between order statistics, the "type 7" of Hyndman
+//! and Fan (numpy's and spreadsheet PERCENTILE's default): for sorted values
+//! x_0 <= ... <= x_{n-1}, position (n - 1) p, interpolated between its neighbours. For
+//! the standard's 60 blocks a_95 = x_56 + 0.05 (x_57 - x_56).
+//!
+//! Before the first block completes `rms5` and `N_MV` are 0 (no value yet; check
+//! [`ComfortStatistics::completed_blocks`]); before the first sample `N_gauss` is 0.
+
+use crate::error::{Error, Range};
+use crate::snapshot::{ByteReader, ByteWriter};
+
+/// Length of one evaluation block [s].
+pub const BLOCK_DURATION_S: f64 = 5.0;
+/// Phi^-1(0.95), the standard normal 95 % quantile.
+pub const NORMAL_QUANTILE_95: f64 = 1.644_853_626_951_472_2;
+/// The percentile EN 12299 takes of the block values.
+pub const PERCENTILE: f64 = 0.95;
+
+const SNAPSHOT_TAG: &[u8; 4] = b"RCS1";
+
+/// The p-quantile (0 <= p <= 1) of ascending `sorted` values by linear interpolation
+/// between order statistics (Hyndman-Fan type 7); 0 for an empty slice.
+pub fn percentile_sorted(sorted: &[f64], p: f64) -> f64 {
+    match sorted.len() {
+        0 => 0.0,
+        1 => sorted[0],
+        n => {
+            let position = (n - 1) as f64 * p.clamp(0.0, 1.0);
+            let lo = position.floor() as usize;
+            if lo + 1 >= n {
+                return sorted[n - 1];
+            }
+            let frac = position - lo as f64;
+            sorted[lo] + frac * (sorted[lo + 1] - sorted[lo])
+        }
+    }
+}
+
+/// Comfort statistics of one weighted acceleration signal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComfortStatistics {
+    sample_time_s: f64,
+    /// 5 s / h, rounded to the integer when h divides 5 s.
+    samples_per_block: f64,
+    samples: u64,
+    /// Index of the block being filled (= number of completed blocks).
+    block_index: u64,
+    /// Sum of a_w^2 times the fraction of each sample inside the current block.
+    block_sum_sq: f64,
+    /// Sum of a_w^2 over all samples.
+    total_sum_sq: f64,
+    last_block_rms: f64,
+    /// Completed block rms values, ascending.
+    sorted_block_rms: Vec<f64>,
+}
+
+impl ComfortStatistics {
+    /// Statistics for samples every `sample_time_s` (0 < h <= 5 s).
+    pub fn new(sample_time_s: f64) -> Result<Self, Error> {
+        Error::check(
+            "comfort statistics sample time h [s]",
+            sample_time_s,
+            Range {
+                max_inclusive: true,
+                ..Range::open(0.0, BLOCK_DURATION_S)
+            },
+        )?;
+        let exact = BLOCK_DURATION_S / sample_time_s;
+        let rounded = exact.round();
+        let samples_per_block = if (exact - rounded).abs() <= 1e-9 * exact {
+            rounded
+        } else {
+            exact
+        };
+        Ok(Self {
+            sample_time_s,
+            samples_per_block,
+            samples: 0,
+            block_index: 0,
+            block_sum_sq: 0.0,
+            total_sum_sq: 0.0,
+            last_block_rms: 0.0,
+            sorted_block_rms: Vec::new(),
+        })
+    }
+
+    /// The sample time h [s].
+    pub fn sample_time_s(&self) -> f64 {
+        self.sample_time_s
+    }
+
+    /// True when h divides 5 s, so that every block is a whole number of samples.
+    pub fn blocks_are_whole_samples(&self) -> bool {
+        self.samples_per_block.fract() == 0.0
+    }
+
+    /// Adds the weighted acceleration a_w [m/s^2] of the next step; refuses non-finite
+    /// values, which would poison every statistic from then on.
+    pub fn push(&mut self, weighted_acceleration_m_per_s2: f64) -> Result<(), Error> {
+        let a = Error::check(
+            "weighted acceleration a_w [m/s^2]",
+            weighted_acceleration_m_per_s2,
+            Range::open(f64::NEG_INFINITY, f64::INFINITY).describe("finite"),
+        )?;
+        let a2 = a * a;
+        let mut start = self.samples as f64;
+        let end = start + 1.0;
+        loop {
+            let boundary = (self.block_index + 1) as f64 * self.samples_per_block;
+            if end >= boundary {
+                self.block_sum_sq += a2 * (boundary - start);
+                self.complete_block();
+                if end == boundary {
+                    break;
+                }
+                start = boundary;
+            } else {
+                self.block_sum_sq += a2 * (end - start);
+                break;
+            }
+        }
+        self.samples += 1;
+        self.total_sum_sq += a2;
+        Ok(())
+    }
+
+    fn complete_block(&mut self) {
+        let rms = (self.block_sum_sq / self.samples_per_block).sqrt();
+        let at = self.sorted_block_rms.partition_point(|&x| x <= rms);
+        self.sorted_block_rms.insert(at, rms);
+        self.last_block_rms = rms;
+        self.block_sum_sq = 0.0;
+        self.block_index += 1;
+    }
+
+    /// Number of samples fed.
+    pub fn samples(&self) -> u64 {
+        self.samples
+    }
+
+    /// Number of completed 5 s blocks.
+    pub fn completed_blocks(&self) -> usize {
+        self.sorted_block_rms.len()
+    }
+
+    /// Completed block rms values [m/s^2], ascending.
+    pub fn block_rms_sorted(&self) -> &[f64] {
+        &self.sorted_block_rms
+    }
+
+    /// rms [m/s^2] over the last completed 5 s block; 0 before the first completes.
+    pub fn rms5(&self) -> f64 {
+        self.last_block_rms
+    }
+
+    /// a_95 [m/s^2]: 95th percentile of the completed block rms values; 0 before the
+    /// first block completes.
+    pub fn a95(&self) -> f64 {
+        percentile_sorted(&self.sorted_block_rms, PERCENTILE)
+    }
+
+    /// N_MV by the standard method, 6 a_95 (a_95 in m/s^2); 0 before the first block.
+    pub fn n_mv(&self) -> f64 {
+        6.0 * self.a95()
+    }
+
+    /// rms [m/s^2] of every sample so far; 0 before the first sample.
+    pub fn running_rms(&self) -> f64 {
+        if self.samples == 0 {
+            0.0
+        } else {
+            (self.total_sum_sq / self.samples as f64).sqrt()
+        }
+    }
+
+    /// N_gauss = 6 Phi^-1(0.95) times the running rms; 0 before the first sample.
+    pub fn n_gauss(&self) -> f64 {
+        6.0 * NORMAL_QUANTILE_95 * self.running_rms()
+    }
+
+    /// Bit-exact snapshot.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut w = ByteWriter::new(SNAPSHOT_TAG);
+        w.f64(self.sample_time_s)
+            .u64(self.samples)
+            .u64(self.block_index)
+            .f64(self.block_sum_sq)
+            .f64(self.total_sum_sq)
+            .f64(self.last_block_rms)
+            .f64s(&self.sorted_block_rms);
+        w.finish()
+    }
+
+    /// Restores a snapshot made by [`Self::to_bytes`].
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, Error> {
+        let mut r = ByteReader::new(bytes, SNAPSHOT_TAG, "comfort statistics")?;
+        let mut s = Self::new(r.f64()?)?;
+        s.samples = r.u64()?;
+        let blocks = r.u64()?;
+        s.block_sum_sq = r.f64_in("block sum of squares", Range::non_negative())?;
+        s.total_sum_sq = r.f64_in("total sum of squares", Range::non_negative())?;
+        s.last_block_rms = r.f64_in("last block rms", Range::non_negative())?;
+        s.sorted_block_rms = r.f64s(Range::exactly(blocks as f64))?;
+        r.finish()?;
+        s.block_index = blocks;
+        let blocks_by_samples = s.samples as f64 / s.samples_per_block;
+        if (blocks_by_samples - blocks as f64).abs() > 1.0 + 1e-9 * blocks_by_samples {
+            return Err(Error::parameter(
+                "saved comfort statistics state: completed blocks",
+                blocks as f64,
+                Range::closed(blocks_by_samples - 1.0, blocks_by_samples),
+            ));
+        }
+        if !s.sorted_block_rms.windows(2).all(|w| w[0] <= w[1]) {
+            return Err(Error::parameter(
+                "saved comfort statistics state: block values in ascending order (1 = yes)",
+                0.0,
+                Range::exactly(1.0),
+            ));
+        }
+        Ok(s)
+    }
+}
+
+#[cfg(test)]
+mod tests;
