@@ -8,8 +8,10 @@ pub mod harmonic;
 pub mod psd;
 pub mod random;
 pub mod rng;
+pub mod source;
 
 pub use delay::ProfileDelay;
 pub use harmonic::HarmonicTrack;
 pub use psd::{TrackQuality, TrackSpectrum};
 pub use random::RandomTrack;
+pub use source::{AxleInputs, AxleOffsets, TrackSource, TrackSourceKind};
