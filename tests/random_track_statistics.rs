@@ -138,3 +138,65 @@ fn welch_psd_matches_spectrum() {
         psd.segments
     );
 }
+
+/// The documented effect of linear interpolation between grid points: the rail sampled
+/// between the grid points has the spectrum sinc^4(Omega ds / 2) sum_m S(Omega + 2 pi m / ds).
+/// A deliberately coarse 0.5 m grid makes it large (0.68 at 3 rad/m, 0.50 at 4 rad/m);
+/// the rail is sampled every 0.05 m (ten points per cell) over 400 km, segments of 8192
+/// (409.6 m, 1951 segments). Tolerance per band as in `welch_psd_matches_spectrum`.
+#[test]
+fn interpolated_rail_has_the_sinc4_spectrum() {
+    let spectrum = TrackSpectrum::ore_b176(TrackQuality::Low);
+    let (grid_m, sample_m, segment) = (0.5, 0.05, 8192);
+    let mut track = RandomTrack::new(spectrum, 5, grid_m).unwrap();
+    let mut welch = Welch::new(sample_m, segment).unwrap();
+    let n = (4.0e5 / sample_m) as u64;
+    for k in 0..n {
+        welch.push(track.height_at(k as f64 * sample_m).unwrap());
+    }
+    let psd = welch.estimate().unwrap();
+    let s = |w: f64| spectrum.spatial(w);
+    let period = std::f64::consts::TAU / grid_m;
+    let interpolated = |w: f64| {
+        let x = 0.5 * w * grid_m;
+        let sinc = x.sin() / x;
+        let images: f64 = (1..=50)
+            .map(|m| s(w + m as f64 * period) + s(m as f64 * period - w))
+            .sum();
+        sinc.powi(4) * (s(w) + images)
+    };
+    let mut lo = 0.5;
+    while lo < 5.0 {
+        let hi = (lo * 1.25f64).min(5.0);
+        let bins: Vec<usize> = (0..psd.frequency.len())
+            .filter(|&k| psd.frequency[k] >= lo && psd.frequency[k] < hi)
+            .collect();
+        let estimate: f64 = bins.iter().map(|&k| psd.density[k]).sum();
+        let expected: f64 = bins.iter().map(|&k| interpolated(psd.frequency[k])).sum();
+        let plain: f64 = bins.iter().map(|&k| s(psd.frequency[k])).sum();
+        let d = psd.bin_width;
+        let bias = bins
+            .iter()
+            .map(|&k| {
+                let w = psd.frequency[k];
+                let h = 1e-3 * w;
+                let f = interpolated;
+                ((f(w + h) - 2.0 * f(w) + f(w - h)) / (h * h) * d * d / 6.0 / f(w)).abs()
+            })
+            .fold(0.0, f64::max);
+        let tol = 4.0 * band_relative_std(psd.segments, bins.len()) + bias;
+        let error = estimate / expected - 1.0;
+        println!(
+            "grid 0.5 m, band {lo:.2}-{hi:.2} rad/m: vs sinc^4 model {:+.2} % (tol {:.2} %), vs S {:+.1} %",
+            100.0 * error,
+            100.0 * tol,
+            100.0 * (estimate / plain - 1.0)
+        );
+        assert!(error.abs() < tol, "band {lo}-{hi}: {error} vs {tol}");
+        if lo > 2.0 {
+            // The test can tell: above 2 rad/m the plain S is off by far more.
+            assert!((estimate / plain - 1.0).abs() > 5.0 * tol);
+        }
+        lo = hi;
+    }
+}
