@@ -274,7 +274,8 @@ impl RandomTrack {
     /// Rail height [m] at `distance_m`, linear between grid points.
     ///
     /// Errors for a distance before [`RAIL_START_M`] or older than the kept history
-    /// ([`Self::oldest_distance_m`]); queries ahead of the generated rail extend it.
+    /// ([`Self::oldest_distance_m`]); queries ahead of the generated rail extend it, at
+    /// a cost proportional to the distance jumped (about 30 ns per grid point).
     pub fn height_at(&mut self, distance_m: f64) -> Result<f64, Error> {
         Ok(self.height_and_slope_at(distance_m)?.0)
     }
@@ -339,6 +340,13 @@ impl RandomTrack {
                 Range::positive(),
             )
         })?;
+        if !(state.iter().chain(&ring).all(|v| v.is_finite()) && newest_index < 1 << 60) {
+            return Err(Error::parameter(
+                "saved random track state: finite heights and a valid grid index (1 = yes)",
+                0.0,
+                Range::exactly(1.0),
+            ));
+        }
         track.state = state;
         track.newest_index = newest_index;
         track.ring = ring;
