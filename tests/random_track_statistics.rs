@@ -36,14 +36,47 @@ fn mean_square(track: &mut RandomTrack, spacing_m: f64, length_m: f64) -> f64 {
 /// 4200 km: relative std of the variance sqrt(2 * 51 m / 4.2e6 m) = 0.49 %, so the
 /// issue's 2 % is 4 standard deviations. The grid is 0.2 m: the discretisation is exact,
 /// so the grid values have the stationary distribution for any spacing.
+///
+/// The same run checks the autocovariance at lags of 1, 10 and 50 m against the closed
+/// form R(tau) = sigma^2 rho(tau). By Cauchy-Schwarz the variance of a sample
+/// autocovariance is at most that of the sample variance, (2 / L) int R^2, so its
+/// relative std is at most the variance's divided by rho(tau) (0.49 % / 0.36 at 50 m).
 #[test]
 fn variance_within_two_percent_over_4200_km() {
     let spectrum = TrackSpectrum::ore_b176(TrackQuality::Low);
     let length_m = 4.2e6;
-    let mut track = RandomTrack::new(spectrum, 20_261_213, 0.2).unwrap();
-    let ms = mean_square(&mut track, 0.2, length_m);
+    let spacing_m = 0.2;
+    let lags = [5usize, 50, 250]; // grid steps: 1, 10, 50 m
+    let mut track = RandomTrack::new(spectrum, 20_261_213, spacing_m).unwrap();
+    let n = (length_m / spacing_m) as usize;
+    let mut history = vec![0.0; 256];
+    let (mut sum2, mut lagged) = (0.0, [0.0; 3]);
+    for k in 0..n {
+        let h = track.height_at(k as f64 * spacing_m).unwrap();
+        sum2 += h * h;
+        for (acc, &lag) in lagged.iter_mut().zip(&lags) {
+            if k >= lag {
+                *acc += h * history[(k - lag) % 256];
+            }
+        }
+        history[k % 256] = h;
+    }
+    let ms = sum2 / n as f64;
     let error = ms / spectrum.variance_m2() - 1.0;
     let std = variance_relative_std(&spectrum, length_m);
+    let (r, c) = (spectrum.omega_r_rad_per_m, spectrum.omega_c_rad_per_m);
+    for (acc, &lag) in lagged.iter().zip(&lags) {
+        let tau = lag as f64 * spacing_m;
+        let rho = (c * (-r * tau).exp() - r * (-c * tau).exp()) / (c - r);
+        let estimate = acc / (n - lag) as f64;
+        let lag_error = estimate / (rho * spectrum.variance_m2()) - 1.0;
+        println!(
+            "autocovariance at {tau} m: rho {rho:.4}, error {:+.3} % (tolerance {:.2} %)",
+            100.0 * lag_error,
+            400.0 * std / rho
+        );
+        assert!(lag_error.abs() < 4.0 * std / rho);
+    }
     println!(
         "variance over 4200 km: {ms:.6e} m^2 vs {:.6e}: error {:+.3} % (std {:.3} %)",
         spectrum.variance_m2(),
