@@ -15,9 +15,10 @@ pub mod error;
 pub mod filters;
 pub mod model;
 pub mod quadrature;
+pub mod track;
+// Time-domain ride pieces (issue 4), listed apart so merges with the study modules stay clean.
 pub mod ride;
 pub mod snapshot;
-pub mod track;
 
 pub use error::{Error, Range};
 pub use model::matrices::Vehicle;
