@@ -16,7 +16,6 @@ pub mod filters;
 pub mod model;
 pub mod quadrature;
 pub mod track;
-// Time-domain ride pieces (issue 4), listed apart so merges with the study modules stay clean.
 pub mod ride;
 pub mod snapshot;
 
