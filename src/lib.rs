@@ -16,6 +16,8 @@ pub mod filters;
 pub mod model;
 pub mod quadrature;
 pub mod track;
+
+// Time-domain ride evaluation, and the byte snapshots its stateful pieces share.
 pub mod ride;
 pub mod snapshot;
 
