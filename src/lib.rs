@@ -36,6 +36,10 @@ pub mod report;
 pub mod study;
 pub mod track;
 
+// Time-domain ride evaluation, and the byte snapshots its stateful pieces share.
+pub mod ride;
+pub mod snapshot;
+
 pub use error::{Error, Range};
 pub use model::matrices::Vehicle;
 pub use model::params::VehicleParams;
