@@ -377,6 +377,40 @@ impl ComfortModel {
             .collect()
     }
 
+    /// Relative standard deviation of the rms of the (weighted or raw) acceleration at
+    /// `point` estimated from a record of `duration_s` of the stationary Gaussian
+    /// response: the statistical tolerance of a time-domain run.
+    ///
+    /// For a record of length T, Var(sigma_hat^2) = (2/T) int R(tau)^2 dtau, and by
+    /// Parseval in the spec's convention int R^2 dtau = (1/pi) int_0^inf PSD^2 domega, so
+    /// std(sigma_hat) / sigma = sqrt((2/T) (1/pi) int PSD^2) / (2 sigma^2) (valid when T is
+    /// long against the correlation time).
+    #[allow(clippy::too_many_arguments)]
+    pub fn rms_relative_std(
+        &self,
+        speed_m_per_s: f64,
+        zeta_c: f64,
+        spectrum: &TrackSpectrum,
+        point: Point,
+        weighting: Weighting,
+        duration_s: f64,
+    ) -> f64 {
+        let psd = self.acceleration_psd(
+            speed_m_per_s,
+            zeta_c,
+            spectrum,
+            point,
+            weighting,
+            &self.grid.nodes,
+        );
+        let (var, square): (f64, f64) = psd
+            .iter()
+            .zip(&self.grid.weights)
+            .fold((0.0, 0.0), |(v, q), (s, w)| (v + w * s, q + w * s * s));
+        let (var, square) = (var / std::f64::consts::PI, square / std::f64::consts::PI);
+        (2.0 * square / duration_s).sqrt() / (2.0 * var)
+    }
+
     /// N_MV at one point for one speed, as a function of the damping ratio: the inner
     /// loop of the optimum search, with the speed-dependent parts computed once.
     pub fn at_speed(&self, speed_m_per_s: f64, spectrum: &TrackSpectrum) -> SpeedSlice<'_> {

@@ -406,3 +406,41 @@ fn acceleration_psd_integrates_to_the_variance() {
     let sigma = cm.sigmas(40.0, 0.15, &spec, Weighting::Wab)[1];
     assert!(rel(var.sqrt(), sigma) < 1e-10);
 }
+
+/// The statistical tolerance of a time-domain rms: checked on the formula's own
+/// ingredients against an Ornstein-Uhlenbeck process (R = s^2 e^{-a |tau|}, PSD in the
+/// spec's convention 2 a s^2 / (a^2 + w^2)), for which int R^2 = s^4 / a in closed form,
+/// and for the coach at 200 km/h, where 5 minutes give "a few percent".
+#[test]
+fn rms_tolerance_of_a_finite_record() {
+    let (a, s2) = (3.0_f64, 2.0_f64);
+    let grid = FrequencyGrid::standard().extended(2.0 * PI * 20_000.0, 200.0);
+    let psd: Vec<f64> = grid
+        .nodes
+        .iter()
+        .map(|w| 2.0 * a * s2 / (a * a + w * w))
+        .collect();
+    let var: f64 = psd
+        .iter()
+        .zip(&grid.weights)
+        .map(|(p, w)| p * w)
+        .sum::<f64>()
+        / PI;
+    let int_r2: f64 = psd
+        .iter()
+        .zip(&grid.weights)
+        .map(|(p, w)| p * p * w)
+        .sum::<f64>()
+        / PI;
+    assert!(rel(var, s2) < 1e-3 && rel(int_r2, s2 * s2 / a) < 1e-6);
+    let v = vehicle();
+    let cm = ComfortModel::standard(&v);
+    let spec = TrackSpectrum::ore_b176(TrackQuality::Low);
+    for point in Point::ALL {
+        let r = cm.rms_relative_std(200.0 / 3.6, 0.15, &spec, point, Weighting::Wab, 300.0);
+        assert!(r > 0.002 && r < 0.05, "{point}: {r}");
+        // four times the record, half the scatter
+        let r4 = cm.rms_relative_std(200.0 / 3.6, 0.15, &spec, point, Weighting::Wab, 1200.0);
+        assert!(rel(r4, r / 2.0) < 1e-12);
+    }
+}
