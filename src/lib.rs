@@ -15,6 +15,7 @@ pub mod error;
 pub mod filters;
 pub mod model;
 pub mod quadrature;
+pub mod sim;
 pub mod track;
 
 pub use error::{Error, Range};
