@@ -13,6 +13,7 @@
 
 pub mod error;
 pub mod filters;
+pub mod fmi2;
 pub mod model;
 pub mod quadrature;
 pub mod sim;

@@ -1,0 +1,321 @@
+//! Generation of the FMU's artefacts from the variable table: modelDescription.xml,
+//! the C header (cbindgen) and the documentation page. The binary (`main.rs`) builds
+//! the library, writes these and zips the FMU; the tests compare the checked-in copies
+//! with what these functions produce.
+
+use std::path::{Path, PathBuf};
+
+use railride::fmi2::MODEL_IDENTIFIER;
+use railride::fmi2::model::DEFAULT_STEP_S;
+use railride::fmi2::variables::{
+    Binding, Causality, LOG_CATEGORIES, UNITS, Variability, Variable, guid, table,
+};
+use railride::sim::NU;
+use railride::sim::system::feedthrough;
+use railride::{Vehicle, VehicleParams};
+pub mod xml;
+
+/// The workspace root (the railride crate).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("fmu-build lives inside the workspace")
+        .to_path_buf()
+}
+
+/// Checked-in model description, relative to the workspace root.
+pub const MODEL_DESCRIPTION_PATH: &str = "modelDescription/modelDescription.xml";
+/// Checked-in C header, relative to the workspace root.
+pub const HEADER_PATH: &str = "include/railride.h";
+
+/// The FMI 2.0 function names, as exported by the library.
+pub const FMI2_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// Outputs' direct dependencies on inputs (1-based ModelVariables indices), from the
+/// structure of the linear system (non-zero feedthrough, damping-dependent terms).
+fn output_dependencies(vars: &[Variable]) -> Vec<(usize, String)> {
+    let vehicle = Vehicle::new(&VehicleParams::default()).expect("defaults are valid");
+    let zeta = vars
+        .iter()
+        .find(|v| v.binding == Binding::Zeta)
+        .and_then(|v| v.start)
+        .expect("zeta_c has a start value");
+    let deps = feedthrough(&vehicle, zeta);
+    let index_of = |b: Binding| vars.iter().position(|v| v.binding == b).expect("bound") + 1;
+    vars.iter()
+        .enumerate()
+        .filter_map(|(i, v)| match v.binding {
+            Binding::Output(o) => {
+                let row = deps[o.index()];
+                let mut list: Vec<usize> = (0..NU)
+                    .filter(|j| row[*j])
+                    .map(|j| index_of(Binding::Linear(j)))
+                    .chain(
+                        (0..2)
+                            .filter(|b| row[NU + b])
+                            .map(|b| index_of(Binding::DampingFactor(b))),
+                    )
+                    .collect();
+                list.sort_unstable();
+                let text: Vec<String> = list.iter().map(|k| k.to_string()).collect();
+                Some((i + 1, text.join(" ")))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The model description, as the XML text that goes into the FMU.
+pub fn model_description() -> String {
+    use xml::*;
+    let vars = table();
+    let units = UNITS
+        .iter()
+        .map(|u| {
+            let e = |k: usize| (u.exponents[k] != 0).then_some(u.exponents[k]);
+            Unit {
+                name: u.name.into(),
+                base_unit: BaseUnit {
+                    kg: e(0),
+                    m: e(1),
+                    s: e(2),
+                    rad: e(3),
+                },
+                display_units: u
+                    .display
+                    .iter()
+                    .map(|(n, f)| DisplayUnit {
+                        name: (*n).into(),
+                        factor: *f,
+                    })
+                    .collect(),
+            }
+        })
+        .collect();
+    let variables = vars
+        .iter()
+        .map(|v| {
+            let bound = |inclusive: bool, x: f64| (inclusive && x.is_finite()).then_some(x);
+            ScalarVariable {
+                name: v.name.clone(),
+                value_reference: v.vr,
+                description: v.description.clone(),
+                causality: v.causality.as_str().into(),
+                variability: v.variability.as_str().into(),
+                initial: match v.causality {
+                    Causality::Parameter => Some("exact".into()),
+                    _ => None,
+                },
+                real: Real {
+                    unit: v.unit.into(),
+                    display_unit: v.display_unit.map(Into::into),
+                    start: v.start,
+                    min: v.range.as_ref().and_then(|r| bound(r.min_inclusive, r.min)),
+                    max: v.range.as_ref().and_then(|r| bound(r.max_inclusive, r.max)),
+                },
+            }
+        })
+        .collect();
+    let outputs: Vec<Unknown> = output_dependencies(&vars)
+        .into_iter()
+        .map(|(index, deps)| Unknown {
+            index,
+            dependencies: Some(deps),
+        })
+        .collect();
+    // Initial values of the outputs depend on inputs and parameters alike (the start is
+    // the static equilibrium): no dependencies attribute, i.e. "on all knowns".
+    let initial = outputs
+        .iter()
+        .map(|u| Unknown {
+            index: u.index,
+            dependencies: None,
+        })
+        .collect();
+    let md = FmiModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: "railride".into(),
+        guid: guid(),
+        description: "Vertical ride comfort of a railway coach: flexible carbody on two \
+                      bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2"
+            .into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        license: "MIT OR Apache-2.0".into(),
+        generation_tool: "railride fmu-build".into(),
+        variable_naming_convention: "structured".into(),
+        number_of_event_indicators: 0,
+        co_simulation: CoSimulation {
+            model_identifier: MODEL_IDENTIFIER.into(),
+            needs_execution_tool: false,
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: true,
+            max_output_derivative_order: 1,
+            can_run_asynchronuously: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: true,
+        },
+        unit_definitions: UnitDefinitions { units },
+        log_categories: LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|(n, d)| Category {
+                    name: (*n).into(),
+                    description: (*d).into(),
+                })
+                .collect(),
+        },
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            step_size: DEFAULT_STEP_S,
+        },
+        model_variables: ModelVariables { variables },
+        model_structure: ModelStructure {
+            outputs: Unknowns { unknowns: outputs },
+            initial_unknowns: Unknowns { unknowns: initial },
+        },
+    };
+    xml::to_string(&md)
+}
+
+/// The C header of the exported functions, generated by cbindgen from `src/fmi2/abi`.
+/// It declares the functions with the official FMI 2.0 type names and includes
+/// `fmi2Functions.h` for them, so a host compiles against both.
+pub fn header() -> String {
+    let mut config = cbindgen::Config {
+        language: cbindgen::Language::C,
+        include_guard: Some("RAILRIDE_H".into()),
+        includes: vec!["fmi2Functions.h".into()],
+        no_includes: true,
+        usize_is_size_t: true,
+        style: cbindgen::Style::Type,
+        documentation: true,
+        header: Some(
+            "/* railride: FMI 2.0 co-simulation FMU of the vertical ride comfort of a railway\n \
+             * coach. Generated by `cargo run -p fmu-build` (cbindgen) from src/fmi2/abi;\n \
+             * do not edit. The types are the official ones from fmi2Functions.h. */"
+                .into(),
+        ),
+        autogen_warning: None,
+        ..Default::default()
+    };
+    config.export.item_types = vec![cbindgen::ItemType::Functions];
+    config.function.sort_by = Some(cbindgen::SortKey::None);
+    let mut out = Vec::new();
+    cbindgen::Builder::new()
+        .with_config(config)
+        .with_src(workspace_root().join("src/fmi2/abi/mod.rs"))
+        .generate()
+        .expect("cbindgen parses src/fmi2/abi")
+        .write(&mut out);
+    String::from_utf8(out).expect("cbindgen writes UTF-8")
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// documentation/index.html: the variable table with units and descriptions.
+pub fn documentation() -> String {
+    let mut rows = String::new();
+    for v in table() {
+        let start = v.start.map(|s| s.to_string()).unwrap_or_default();
+        let range = v.range.as_ref().map(|r| r.to_string()).unwrap_or_default();
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.vr,
+            v.causality.as_str(),
+            v.variability.as_str(),
+            escape(v.unit),
+            escape(v.display_unit.unwrap_or("")),
+            start,
+            escape(&range),
+            escape(&v.description)
+        ));
+    }
+    let tunable: Vec<String> = table()
+        .iter()
+        .filter(|v| v.variability == Variability::Tunable)
+        .map(|v| v.name.clone())
+        .collect();
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>railride FMU</title>
+<style>body{{font-family:sans-serif;max-width:80em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;vertical-align:top}}</style>
+</head><body>
+<h1>railride {version}: FMI 2.0 co-simulation FMU</h1>
+<p>Vertical ride comfort of a railway passenger coach: a flexible carbody (bounce, pitch,
+first vertical bending) on two bogies (bounce, pitch), excited by the track irregularity
+under its four axles. The carbody accelerations at the centre C and above the bogie pivots
+B1 and B2 are weighted with the EN 12299 filter W<sub>ab</sub>; the rms of
+<code>comfort.aw_*</code> over 5 s blocks gives the comfort index N<sub>MV</sub>.</p>
+<h2>Stepping</h2>
+<p>The vehicle and the three filters are one linear system. Every communication step is
+exact for inputs held over the step and, when the master gives first derivatives of the
+inputs (<code>fmi2SetRealInputDerivatives</code>), for ramps. Discretisations are cached per
+step size, damping factors and damping ratio. The damping factors are held over each step.
+The run starts at rest under the inputs present at <code>fmi2ExitInitializationMode</code>
+(static equilibrium). Tunable parameters: {tunable}; the others can only be set before
+<code>fmi2ExitInitializationMode</code>. <code>vehicle.speed</code> does not enter the
+dynamics: the master gives the four axle inputs.</p>
+<p>Directional derivatives (<code>fmi2GetDirectionalDerivative</code>) of outputs with
+respect to inputs are exact. Output derivatives of order 1 are available. FMU states can be
+saved, restored (also into another instance) and serialized ({size} bytes, versioned,
+checksummed).</p>
+<h2>Logging categories</h2><ul>{cats}</ul>
+<h2>Variables</h2>
+<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>allowed</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        version = env!("CARGO_PKG_VERSION"),
+        tunable = tunable.join(", "),
+        size = railride::fmi2::snapshot::SIZE,
+        cats = LOG_CATEGORIES
+            .iter()
+            .map(|(n, d)| format!("<li><code>{n}</code>: {}</li>", escape(d)))
+            .collect::<String>(),
+    )
+}

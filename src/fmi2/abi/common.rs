@@ -1,0 +1,450 @@
+//! The common FMI 2.0 functions: inquiry, instances, logging, initialization, getters
+//! and setters.
+
+use super::*;
+
+/// Returns "default": the standard types of fmi2TypesPlatform.h.
+///
+/// # Safety
+/// Always safe; `unsafe` only for a uniform ABI.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// Returns "2.0".
+///
+/// # Safety
+/// Always safe; `unsafe` only for a uniform ABI.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Switches logging categories on or off (all of them when `n_categories` is 0).
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `categories` must be NULL or point to
+/// `n_categories` NUL-terminated strings.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::SetDebugLogging, |comp| {
+            let names = slice(categories, n_categories, "categories")?;
+            let mut chosen = Vec::with_capacity(names.len());
+            for name in names {
+                if name.is_null() {
+                    return Err(FmiError("a category name is NULL".into()));
+                }
+                let name = CStr::from_ptr(*name).to_string_lossy();
+                let index = LOG_CATEGORIES
+                    .iter()
+                    .position(|(n, _)| *n == name)
+                    .ok_or_else(|| {
+                        FmiError(format!(
+                            "unknown log category `{name}`: this FMU declares {}",
+                            LOG_CATEGORIES.map(|(n, _)| n).join(", ")
+                        ))
+                    })?;
+                chosen.push(index);
+            }
+            let on = logging_on != 0;
+            if chosen.is_empty() {
+                comp.categories = [on; LOG_CATEGORIES.len()];
+            }
+            for i in chosen {
+                comp.categories[i] = on;
+            }
+            Ok(OK)
+        })
+    }
+}
+
+/// Creates a co-simulation instance; NULL (with a log line when possible) when the GUID
+/// or the FMU type do not match or an argument is missing.
+///
+/// # Safety
+/// Every pointer must be NULL or valid as the FMI 2.0 standard describes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    _fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    guarded(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null and a valid struct by contract.
+        let callbacks = unsafe { &*functions };
+        let (logger, env) = (callbacks.logger, callbacks.componentEnvironment);
+        let name = if instance_name.is_null() {
+            None
+        } else {
+            // SAFETY: a non-null instance name is a NUL-terminated string by contract.
+            Some(unsafe { CStr::from_ptr(instance_name) }.to_owned())
+        };
+        let shown = name.clone().unwrap_or_else(|| c"(null)".to_owned());
+        let fail = |msg: &str| {
+            call_logger(logger, env, &shown, ERROR, c"logStatusError", msg);
+            std::ptr::null_mut()
+        };
+        if logger.is_none() {
+            return std::ptr::null_mut();
+        }
+        let Some(name) = name else {
+            return fail("fmi2Instantiate: instanceName is NULL");
+        };
+        if fmu_type != CO_SIMULATION {
+            return fail(&format!(
+                "fmi2Instantiate: fmuType {fmu_type} is not supported: railride is a \
+                 co-simulation FMU (fmi2CoSimulation = 1)"
+            ));
+        }
+        let expected = guid();
+        let given = if fmu_guid.is_null() {
+            None
+        } else {
+            // SAFETY: a non-null GUID is a NUL-terminated string by contract.
+            Some(
+                unsafe { CStr::from_ptr(fmu_guid) }
+                    .to_string_lossy()
+                    .into_owned(),
+            )
+        };
+        if given.as_deref() != Some(expected.as_str()) {
+            return fail(&format!(
+                "fmi2Instantiate: GUID {} does not match this FMU's {expected}",
+                given.as_deref().unwrap_or("(null)")
+            ));
+        }
+        let on = logging_on != 0;
+        let mut categories = [on; LOG_CATEGORIES.len()];
+        categories[LOG_ERROR] = true;
+        into_handle(Box::new(Component {
+            magic: COMPONENT_MAGIC,
+            name,
+            logger,
+            env,
+            category_names: LOG_CATEGORIES.iter().map(|(n, _)| c_string(n)).collect(),
+            categories,
+            machine: State::Instantiated,
+            model: Model::new(),
+        }))
+    })
+    .unwrap_or(std::ptr::null_mut())
+}
+
+/// Frees an instance (NULL is ignored).
+///
+/// # Safety
+/// `c` must be NULL or a live instance, which is invalid afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: forwarded contract.
+    let Some(comp) = (unsafe { component(c) }) else {
+        return;
+    };
+    comp.log(OK, LOG_CALLS, "fmi2FreeInstance");
+    if !Function::FreeInstance.allowed_in(comp.machine) {
+        let msg = format!(
+            "fmi2FreeInstance is not allowed in state {:?}",
+            comp.machine
+        );
+        comp.log(ERROR, LOG_ERROR, &msg);
+        return;
+    }
+    comp.magic = 0;
+    guarded(|| {
+        // SAFETY: a live Component handle, freed exactly once (the magic is cleared).
+        drop(unsafe { from_handle::<Component>(c) });
+    });
+}
+
+/// Sets the start time and, optionally, a stop time that steps must not pass.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::SetupExperiment, |comp| {
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            comp.model.setup_experiment(start_time, stop)?;
+            if tolerance_defined != 0 {
+                let msg = format!(
+                    "fmi2SetupExperiment: tolerance {tolerance} is not used: every step is exact"
+                );
+                comp.log(WARNING, LOG_WARNING, &msg);
+            }
+            Ok(OK)
+        })
+    }
+}
+
+/// Enters initialization mode.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::EnterInitializationMode, |comp| {
+            comp.machine = State::InitializationMode;
+            Ok(OK)
+        })
+    }
+}
+
+/// Checks the parameters as a whole and starts at rest under the current inputs.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::ExitInitializationMode, |comp| {
+            comp.model.exit_initialization()?;
+            comp.machine = State::StepComplete;
+            Ok(OK)
+        })
+    }
+}
+
+/// Ends the simulation; values stay readable.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::Terminate, |comp| {
+            comp.machine = State::Terminated;
+            Ok(OK)
+        })
+    }
+}
+
+/// Back to the state after fmi2Instantiate, every variable at its start value.
+///
+/// # Safety
+/// `c` must be NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::Reset, |comp| {
+            comp.model = Model::new();
+            comp.machine = State::Instantiated;
+            Ok(OK)
+        })
+    }
+}
+
+/// Reads Real variables.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` and `value` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::GetReal, |comp| {
+            let vrs = slice(vr, nvr, "vr")?;
+            let values = slice_mut(value, nvr, "value")?;
+            comp.model.get_real(comp.machine, vrs, values)?;
+            Ok(OK)
+        })
+    }
+}
+
+/// No Integer variables: only nvr = 0 succeeds.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::GetInteger, |_| {
+            only_reals(slice(vr, nvr, "vr")?, "n Integer")
+        })
+    }
+}
+
+/// No Boolean variables: only nvr = 0 succeeds.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::GetBoolean, |_| {
+            only_reals(slice(vr, nvr, "vr")?, " Boolean")
+        })
+    }
+}
+
+/// No String variables: only nvr = 0 succeeds.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::GetString, |_| {
+            only_reals(slice(vr, nvr, "vr")?, " String")
+        })
+    }
+}
+
+/// Sets Real parameters and inputs; all values are checked before any is stored.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` and `value` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::SetReal, |comp| {
+            let vrs = slice(vr, nvr, "vr")?;
+            let values = slice(value, nvr, "value")?;
+            comp.model.set_real(comp.machine, vrs, values)?;
+            Ok(OK)
+        })
+    }
+}
+
+/// No Integer variables: only nvr = 0 succeeds.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::SetInteger, |_| {
+            only_reals(slice(vr, nvr, "vr")?, "n Integer")
+        })
+    }
+}
+
+/// No Boolean variables: only nvr = 0 succeeds.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::SetBoolean, |_| {
+            only_reals(slice(vr, nvr, "vr")?, " Boolean")
+        })
+    }
+}
+
+/// No String variables: only nvr = 0 succeeds.
+///
+/// # Safety
+/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::SetString, |_| {
+            only_reals(slice(vr, nvr, "vr")?, " String")
+        })
+    }
+}
+
+/// Exact partial derivatives of outputs (unknowns) with respect to inputs (knowns).
+///
+/// # Safety
+/// `c` must be NULL or a live instance; the arrays NULL or of the given lengths
+/// (`dv_known` of `n_known`, `dv_unknown` of `n_unknown`).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    v_unknown_ref: *const fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with_component(c, Function::GetDirectionalDerivative, |comp| {
+            let unknowns = slice(v_unknown_ref, n_unknown, "vUnknown_ref")?;
+            let knowns = slice(v_known_ref, n_known, "vKnown_ref")?;
+            let seeds = slice(dv_known, n_known, "dvKnown")?;
+            let result = slice_mut(dv_unknown, n_unknown, "dvUnknown")?;
+            comp.model
+                .directional_derivative(comp.machine, unknowns, knowns, seeds, result)?;
+            Ok(OK)
+        })
+    }
+}

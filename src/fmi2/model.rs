@@ -1,0 +1,405 @@
+//! The model side of an FMU instance: variables by value reference, parameters,
+//! initialization, stepping, derivatives and saved states. Safe Rust; the C ABI in
+//! [`crate::fmi2::abi`] checks pointers and the state machine and then calls this.
+//!
+//! Every setter checks all values of a call before it stores any, so a rejected call
+//! leaves the instance as it was.
+
+use crate::error::Error;
+use crate::fmi2::FmiError;
+use crate::fmi2::machine::State;
+use crate::fmi2::snapshot::Saved;
+use crate::fmi2::variables::{
+    Binding, Causality, DEFAULT_SPEED_M_PER_S, DEFAULT_ZETA_C, Variability, Variable, table,
+};
+use crate::model::matrices::Vehicle;
+use crate::model::params::VehicleParams;
+use crate::sim::system::{CoachSystem, NU, NX, Operating};
+use crate::sim::{Output, Simulator};
+
+/// Default communication step [s] (the DefaultExperiment's).
+pub const DEFAULT_STEP_S: f64 = 1e-3;
+
+/// One instance's model data.
+#[derive(Debug, Clone)]
+pub struct Model {
+    table: Vec<Variable>,
+    params: VehicleParams,
+    speed_m_per_s: f64,
+    sim: Simulator,
+    /// Parameters changed since the simulator's vehicle was built.
+    vehicle_stale: bool,
+    /// The state is the equilibrium of the current inputs (initialization mode).
+    settled: bool,
+    start_time_s: f64,
+    stop_time_s: Option<f64>,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+fn check_finite(name: &str, v: f64) -> Result<(), FmiError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(FmiError(format!(
+            "{name} = {v} is not allowed: it must be finite"
+        )))
+    }
+}
+
+impl Model {
+    /// The model with every variable at its start value.
+    pub fn new() -> Self {
+        let params = VehicleParams::default();
+        let vehicle = Vehicle::new(&params).expect("the default vehicle is valid");
+        Self {
+            table: table(),
+            params,
+            speed_m_per_s: DEFAULT_SPEED_M_PER_S,
+            sim: Simulator::new(vehicle, DEFAULT_ZETA_C, DEFAULT_STEP_S)
+                .expect("defaults are valid"),
+            vehicle_stale: false,
+            settled: false,
+            start_time_s: 0.0,
+            stop_time_s: None,
+        }
+    }
+
+    fn variable(&self, vr: u32) -> Result<&Variable, FmiError> {
+        self.table.get(vr as usize).ok_or_else(|| {
+            FmiError(format!(
+                "unknown value reference {vr}: this FMU has Real variables 0..{}",
+                self.table.len() - 1
+            ))
+        })
+    }
+
+    fn no_duplicates(vrs: &[u32]) -> Result<(), FmiError> {
+        for (i, vr) in vrs.iter().enumerate() {
+            if vrs[..i].contains(vr) {
+                return Err(FmiError(format!(
+                    "value reference {vr} appears twice in one call"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2SetReal in `state`.
+    pub fn set_real(&mut self, state: State, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        Self::no_duplicates(vrs)?;
+        let before_init = matches!(state, State::Instantiated | State::InitializationMode);
+        for (vr, v) in vrs.iter().zip(values) {
+            let var = self.variable(*vr)?;
+            let name = &var.name;
+            match var.causality {
+                Causality::Output => {
+                    return Err(FmiError(format!(
+                        "{name} (value reference {vr}) is an output and cannot be set"
+                    )));
+                }
+                Causality::Parameter if var.variability == Variability::Fixed && !before_init => {
+                    return Err(FmiError(format!(
+                        "{name} (value reference {vr}) is a fixed parameter: it can only be set \
+                         before fmi2ExitInitializationMode"
+                    )));
+                }
+                _ => {}
+            }
+            check_finite(name, *v)?;
+            if let Some(range) = &var.range {
+                Error::check(name, *v, range.clone())?;
+            }
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            match self.table[*vr as usize].binding {
+                Binding::Vehicle(field) => {
+                    *self
+                        .params
+                        .value_mut(field)
+                        .expect("table names are fields") = *v;
+                    self.vehicle_stale = true;
+                }
+                Binding::Zeta => self.sim.set_zeta_c(*v)?,
+                Binding::Speed => self.speed_m_per_s = *v,
+                Binding::Linear(j) => self.sim.set_linear_input(j, *v),
+                Binding::DampingFactor(i) => self.sim.set_damping_factor(i, *v)?,
+                Binding::Output(_) => unreachable!("outputs rejected above"),
+            }
+            self.settled = false;
+        }
+        Ok(())
+    }
+
+    /// Rebuilds the vehicle if parameters changed, and in initialization mode puts it at
+    /// rest under the current inputs.
+    fn ensure_current(&mut self, state: State) -> Result<(), FmiError> {
+        if self.vehicle_stale {
+            let vehicle = Vehicle::new(&self.params)?;
+            self.sim.set_vehicle(vehicle);
+            self.vehicle_stale = false;
+            self.settled = false;
+        }
+        if state == State::InitializationMode && !self.settled {
+            self.sim.settle();
+            self.settled = true;
+        }
+        Ok(())
+    }
+
+    /// fmi2GetReal in `state`.
+    pub fn get_real(&mut self, state: State, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+        for vr in vrs {
+            self.variable(*vr)?;
+        }
+        if vrs
+            .iter()
+            .any(|vr| matches!(self.table[*vr as usize].binding, Binding::Output(_)))
+        {
+            self.ensure_current(state)?;
+        }
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = match self.table[*vr as usize].binding {
+                Binding::Vehicle(field) => *self.params.value_mut(field).expect("field"),
+                Binding::Zeta => self.sim.zeta_c(),
+                Binding::Speed => self.speed_m_per_s,
+                Binding::Linear(j) => self.sim.inputs().linear[j],
+                Binding::DampingFactor(i) => self.sim.inputs().damping_factor[i],
+                Binding::Output(y) => self.sim.outputs()[y.index()],
+            };
+        }
+        Ok(())
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start_s: f64, stop_s: Option<f64>) -> Result<(), FmiError> {
+        check_finite("startTime", start_s)?;
+        if let Some(stop) = stop_s {
+            check_finite("stopTime", stop)?;
+            if stop < start_s {
+                return Err(FmiError(format!(
+                    "stopTime = {stop} is not allowed: it must not be before startTime = {start_s}"
+                )));
+            }
+        }
+        self.start_time_s = start_s;
+        self.stop_time_s = stop_s;
+        self.sim.set_time_s(start_s);
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode: checks the parameters as a whole and starts at rest.
+    pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
+        self.ensure_current(State::InitializationMode)?;
+        self.sim.set_time_s(self.start_time_s);
+        Ok(())
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> Result<(), FmiError> {
+        check_finite("currentCommunicationPoint", t_s)?;
+        let now = self.sim.time_s();
+        if (t_s - now).abs() > 1e-9 * now.abs().max(1.0) {
+            return Err(FmiError(format!(
+                "currentCommunicationPoint = {t_s} does not match the FMU's time {now}"
+            )));
+        }
+        if let Some(stop) = self.stop_time_s
+            && t_s + h_s > stop + 1e-9 * stop.abs().max(1.0)
+        {
+            return Err(FmiError(format!(
+                "a step of {h_s} s from {t_s} s passes the stop time {stop} s"
+            )));
+        }
+        self.sim.step(h_s)?;
+        self.sim.set_time_s(t_s + h_s);
+        Ok(())
+    }
+
+    /// Current time [s].
+    pub fn time_s(&self) -> f64 {
+        self.sim.time_s()
+    }
+
+    fn input_binding(&self, vr: u32) -> Result<Binding, FmiError> {
+        let var = self.variable(vr)?;
+        if var.causality != Causality::Input {
+            return Err(FmiError(format!(
+                "{} (value reference {vr}) is not an input",
+                var.name
+            )));
+        }
+        Ok(var.binding)
+    }
+
+    fn output_of(&self, vr: u32) -> Result<Output, FmiError> {
+        let var = self.variable(vr)?;
+        match var.binding {
+            Binding::Output(o) => Ok(o),
+            _ => Err(FmiError(format!(
+                "{} (value reference {vr}) is not an output",
+                var.name
+            ))),
+        }
+    }
+
+    fn check_orders(orders: &[i32]) -> Result<(), FmiError> {
+        match orders.iter().find(|o| **o != 1) {
+            Some(o) => Err(FmiError(format!(
+                "derivative order {o} is not available: only order 1 (ramps) is"
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// fmi2SetRealInputDerivatives (first order: the input is a ramp over the next steps).
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), FmiError> {
+        Self::no_duplicates(vrs)?;
+        Self::check_orders(orders)?;
+        for (vr, v) in vrs.iter().zip(values) {
+            self.input_binding(*vr)?;
+            check_finite(
+                &format!("derivative of {}", self.table[*vr as usize].name),
+                *v,
+            )?;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            match self.table[*vr as usize].binding {
+                Binding::Linear(j) => self.sim.set_linear_rate(j, *v),
+                Binding::DampingFactor(i) => self.sim.set_damping_factor_rate(i, *v),
+                _ => unreachable!("inputs only"),
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetRealOutputDerivatives: y' = C (A x + B u) + D u' (first order).
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        Self::check_orders(orders)?;
+        let outputs: Vec<Output> = vrs
+            .iter()
+            .map(|vr| self.output_of(*vr))
+            .collect::<Result<_, _>>()?;
+        let sys = self.sim.system();
+        let (x, u, du) = (
+            self.sim.state(),
+            &self.sim.inputs().linear,
+            self.sim.linear_rates(),
+        );
+        let xdot: Vec<f64> = (0..NX)
+            .map(|i| {
+                (0..NX).map(|j| sys.a[(i, j)] * x[j]).sum::<f64>()
+                    + (0..NU).map(|j| sys.b[(i, j)] * u[j]).sum::<f64>()
+            })
+            .collect();
+        for (o, y) in outputs.iter().zip(out.iter_mut()) {
+            let k = o.index();
+            *y = (0..NX).map(|j| sys.c[(k, j)] * xdot[j]).sum::<f64>()
+                + (0..NU).map(|j| sys.d[(k, j)] * du[j]).sum::<f64>();
+        }
+        Ok(())
+    }
+
+    /// fmi2GetDirectionalDerivative: exact partial derivatives of outputs with respect to
+    /// inputs at the current point. The outputs are linear in eta and the forces (the
+    /// entries of D) and affine in each damping factor (so a unit difference is exact).
+    pub fn directional_derivative(
+        &mut self,
+        state: State,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), FmiError> {
+        let outputs: Vec<Output> = unknowns
+            .iter()
+            .map(|vr| self.output_of(*vr))
+            .collect::<Result<_, _>>()?;
+        let inputs: Vec<Binding> = knowns
+            .iter()
+            .map(|vr| self.input_binding(*vr))
+            .collect::<Result<_, _>>()?;
+        for (vr, v) in knowns.iter().zip(dv_known) {
+            check_finite(&format!("seed of {}", self.table[*vr as usize].name), *v)?;
+        }
+        self.ensure_current(state)?;
+        let sys = self.sim.system();
+        let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
+        let shifted: Vec<Option<CoachSystem>> = (0..2)
+            .map(|i| {
+                inputs.contains(&Binding::DampingFactor(i)).then(|| {
+                    let mut f = self.sim.inputs().damping_factor;
+                    f[i] += 1.0;
+                    CoachSystem::new(
+                        self.sim.vehicle(),
+                        Operating {
+                            zeta_c: self.sim.zeta_c(),
+                            damping_factor: f,
+                        },
+                    )
+                })
+            })
+            .collect();
+        let value = |s: &CoachSystem, k: usize| {
+            (0..NX).map(|j| s.c[(k, j)] * x[j]).sum::<f64>()
+                + (0..NU).map(|j| s.d[(k, j)] * u[j]).sum::<f64>()
+        };
+        for (o, dy) in outputs.iter().zip(dv_unknown.iter_mut()) {
+            let k = o.index();
+            *dy = 0.0;
+            for (b, dv) in inputs.iter().zip(dv_known) {
+                let partial = match b {
+                    Binding::Linear(j) => sys.d[(k, *j)],
+                    Binding::DampingFactor(i) => {
+                        let s = shifted[*i].as_ref().expect("built for this input");
+                        value(s, k) - value(&sys, k)
+                    }
+                    _ => unreachable!("inputs only"),
+                };
+                *dy += partial * dv;
+            }
+        }
+        Ok(())
+    }
+
+    /// The data of a saved state in `machine`.
+    pub fn save(&self, machine: State) -> Saved {
+        Saved {
+            machine,
+            params: self.params.clone(),
+            speed_m_per_s: self.speed_m_per_s,
+            start_time_s: self.start_time_s,
+            stop_time_s: self.stop_time_s,
+            sim: self.sim.snapshot(),
+        }
+    }
+
+    /// Restores checked data (from [`Saved::decode`]).
+    pub fn restore(&mut self, saved: &Saved) {
+        if saved.params != self.params || self.vehicle_stale {
+            let vehicle = Vehicle::new(&saved.params).expect("decode validated the parameters");
+            self.sim.set_vehicle(vehicle);
+            self.params = saved.params.clone();
+            self.vehicle_stale = false;
+        }
+        self.speed_m_per_s = saved.speed_m_per_s;
+        self.start_time_s = saved.start_time_s;
+        self.stop_time_s = saved.stop_time_s;
+        self.sim.restore(&saved.sim);
+        self.settled = true;
+    }
+}

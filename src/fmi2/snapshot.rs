@@ -1,0 +1,247 @@
+//! The byte format of a saved FMU state: versioned, pointer-free, checksummed.
+//!
+//! ```text
+//! offset  size  content
+//!      0     8  magic "RRFMU2ST"
+//!      8     2  format version (little endian), currently 1
+//!     10     1  FMI state-machine state
+//!     11     1  flags: bit 0 = stop time defined
+//!     12     4  number of f64 values that follow (little endian)
+//!     16  8*n  the values, little endian, in `Saved::floats` order
+//!   16+8n    8  FNV-1a 64 checksum of all bytes before it
+//! ```
+//!
+//! Values are stored bit for bit, so a restore is exact. Decoding checks everything
+//! (length, magic, version, checksum, state, parameter validity, ranges) before the
+//! caller changes anything.
+
+use crate::error::Error;
+use crate::fmi2::FmiError;
+use crate::fmi2::machine::State;
+use crate::fmi2::variables::speed_range;
+use crate::model::matrices::Vehicle;
+use crate::model::params::VehicleParams;
+use crate::sim::stepper::{Inputs, Snapshot, damping_factor_range, step_range, zeta_range};
+use crate::sim::{NU, NX};
+
+/// Magic bytes at the start of every saved state.
+pub const MAGIC: [u8; 8] = *b"RRFMU2ST";
+/// Current format version.
+pub const VERSION: u16 = 1;
+const HEADER: usize = 16;
+const N_PARAMS: usize = 22;
+/// Number of f64 values in version 1.
+pub const N_FLOATS: usize = N_PARAMS + 4 + NX + NU + 2 + NU + 2 + 2;
+/// Size of a version-1 saved state in bytes.
+pub const SIZE: usize = HEADER + 8 * N_FLOATS + 8;
+
+/// Everything an FMU instance needs to continue exactly where it was.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Saved {
+    /// State-machine state.
+    pub machine: State,
+    /// Vehicle parameters.
+    pub params: VehicleParams,
+    /// Running speed [m/s].
+    pub speed_m_per_s: f64,
+    /// Experiment start time [s].
+    pub start_time_s: f64,
+    /// Experiment stop time [s], if defined.
+    pub stop_time_s: Option<f64>,
+    /// The simulator's data.
+    pub sim: Snapshot,
+}
+
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+impl Saved {
+    fn floats(&self) -> Vec<f64> {
+        let mut v: Vec<f64> = self.params.named_values().iter().map(|(_, x)| *x).collect();
+        v.push(self.speed_m_per_s);
+        v.push(self.start_time_s);
+        v.push(self.stop_time_s.unwrap_or(0.0));
+        v.push(self.sim.zeta_c);
+        v.extend_from_slice(&self.sim.state);
+        v.extend_from_slice(&self.sim.inputs.linear);
+        v.extend_from_slice(&self.sim.inputs.damping_factor);
+        v.extend_from_slice(&self.sim.rates);
+        v.extend_from_slice(&self.sim.factor_rates);
+        v.push(self.sim.time_s);
+        v.push(self.sim.last_step_s);
+        debug_assert_eq!(v.len(), N_FLOATS);
+        v
+    }
+
+    /// The bytes of this state.
+    pub fn encode(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(SIZE);
+        out.extend_from_slice(&MAGIC);
+        out.extend_from_slice(&VERSION.to_le_bytes());
+        out.push(self.machine as u8);
+        out.push(u8::from(self.stop_time_s.is_some()));
+        out.extend_from_slice(&(N_FLOATS as u32).to_le_bytes());
+        for x in self.floats() {
+            out.extend_from_slice(&x.to_le_bytes());
+        }
+        let sum = fnv1a(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
+        out
+    }
+
+    /// Parses and checks `bytes`; nothing is applied anywhere.
+    pub fn decode(bytes: &[u8]) -> Result<Saved, FmiError> {
+        let bad = |why: String| FmiError(format!("serialized FMU state rejected: {why}"));
+        if bytes.len() < HEADER + 8 {
+            return Err(bad(format!(
+                "{} bytes is shorter than the header",
+                bytes.len()
+            )));
+        }
+        if bytes[..8] != MAGIC {
+            return Err(bad("it does not start with RRFMU2ST".into()));
+        }
+        let version = u16::from_le_bytes([bytes[8], bytes[9]]);
+        if version != VERSION {
+            return Err(bad(format!(
+                "format version {version}, this FMU reads {VERSION}"
+            )));
+        }
+        if bytes.len() != SIZE {
+            return Err(bad(format!(
+                "{} bytes, version {VERSION} has {SIZE}",
+                bytes.len()
+            )));
+        }
+        let n = u32::from_le_bytes(bytes[12..16].try_into().expect("4 bytes")) as usize;
+        if n != N_FLOATS {
+            return Err(bad(format!("{n} values, version {VERSION} has {N_FLOATS}")));
+        }
+        let (body, sum) = bytes.split_at(SIZE - 8);
+        if fnv1a(body) != u64::from_le_bytes(sum.try_into().expect("8 bytes")) {
+            return Err(bad("checksum mismatch (corrupt data)".into()));
+        }
+        let machine = State::from_u8(bytes[10])
+            .filter(|s| !matches!(s, State::Error | State::Fatal | State::StepInProgress))
+            .ok_or_else(|| bad(format!("state byte {} is not a savable state", bytes[10])))?;
+        let flags = bytes[11];
+        if flags > 1 {
+            return Err(bad(format!("unknown flags {flags:#x}")));
+        }
+        let f: Vec<f64> = body[HEADER..]
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+            .collect();
+        if let Some(i) = f.iter().position(|x| !x.is_finite()) {
+            return Err(bad(format!("value {i} is not finite")));
+        }
+        let mut params = VehicleParams::default();
+        let names: Vec<&str> = params.named_values().iter().map(|(n, _)| *n).collect();
+        for (name, x) in names.iter().zip(f.iter()) {
+            *params.value_mut(name).expect("own field names") = *x;
+        }
+        Vehicle::new(&params).map_err(|e| bad(e.to_string()))?;
+        let mut k = N_PARAMS;
+        let mut take = |m: usize| {
+            let s = &f[k..k + m];
+            k += m;
+            s
+        };
+        let speed = take(1)[0];
+        let start = take(1)[0];
+        let stop = take(1)[0];
+        let zeta = take(1)[0];
+        let state: [f64; NX] = take(NX).try_into().expect("NX");
+        let linear: [f64; NU] = take(NU).try_into().expect("NU");
+        let damping_factor: [f64; 2] = take(2).try_into().expect("2");
+        let rates: [f64; NU] = take(NU).try_into().expect("NU");
+        let factor_rates: [f64; 2] = take(2).try_into().expect("2");
+        let time_s = take(1)[0];
+        let last_step_s = take(1)[0];
+        let check =
+            |name: &str, v: f64, r| Error::check(name, v, r).map_err(|e| bad(e.to_string()));
+        check("vehicle.speed", speed, speed_range())?;
+        check("suspension.zeta_c", zeta, zeta_range())?;
+        check("last step size", last_step_s, step_range())?;
+        for d in damping_factor {
+            check("suspension.damping_factor", d, damping_factor_range())?;
+        }
+        Ok(Saved {
+            machine,
+            params,
+            speed_m_per_s: speed,
+            start_time_s: start,
+            stop_time_s: (flags & 1 == 1).then_some(stop),
+            sim: Snapshot {
+                zeta_c: zeta,
+                state,
+                inputs: Inputs {
+                    linear,
+                    damping_factor,
+                },
+                rates,
+                factor_rates,
+                time_s,
+                last_step_s,
+            },
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Saved {
+        let mut state = [0.0; NX];
+        state[3] = 1.25e-3;
+        Saved {
+            machine: State::StepComplete,
+            params: VehicleParams::default(),
+            speed_m_per_s: 50.0,
+            start_time_s: 0.0,
+            stop_time_s: Some(10.0),
+            sim: Snapshot {
+                zeta_c: 0.2,
+                state,
+                inputs: Inputs::default(),
+                rates: [0.0; NU],
+                factor_rates: [0.0; 2],
+                time_s: 1.5,
+                last_step_s: 1e-3,
+            },
+        }
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let s = sample();
+        let bytes = s.encode();
+        assert_eq!(bytes.len(), SIZE);
+        assert_eq!(Saved::decode(&bytes).unwrap(), s);
+    }
+
+    #[test]
+    fn every_single_bit_flip_and_truncation_is_rejected() {
+        let bytes = sample().encode();
+        for i in 0..bytes.len() {
+            for bit in 0..8 {
+                let mut b = bytes.clone();
+                b[i] ^= 1 << bit;
+                assert!(Saved::decode(&b).is_err(), "byte {i} bit {bit}");
+            }
+        }
+        for len in 0..bytes.len() {
+            assert!(Saved::decode(&bytes[..len]).is_err());
+        }
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(Saved::decode(&longer).is_err());
+        let mut v2 = bytes;
+        v2[8] = 2;
+        assert!(Saved::decode(&v2).unwrap_err().0.contains("version 2"));
+    }
+}
