@@ -3,84 +3,20 @@
 //! the factored W_ab transfer function, the semigroup property of exact discretisation,
 //! and the static equilibrium.
 
-use nalgebra::{Complex, DMatrix, DVector};
+mod common;
+
+use common::{SPEED_M_PER_S, ZETA, amplitude, axle_leads_s, frequency_response, vehicle};
 use proptest::prelude::*;
-use railride::filters::w_ab;
+use railride::Point;
 use railride::model::matrices::{N_AXLES, N_DOF};
 use railride::sim::{NU, NX, Output, Simulator};
-use railride::{Point, Vehicle, VehicleParams};
 use std::f64::consts::PI;
-
-type C64 = Complex<f64>;
-const ZETA: f64 = 0.15;
-const SPEED_M_PER_S: f64 = 200.0 / 3.6;
-
-fn vehicle() -> Vehicle {
-    Vehicle::new(&VehicleParams::default()).unwrap()
-}
-
-/// Axle time leads tau_j of the spec (section 6): eta_j(t) = eta(V (t + tau_j)).
-fn axle_leads_s(v: &Vehicle) -> [f64; N_AXLES] {
-    let (ac, ab) = (v.params.half_pivot_spacing_m(), v.params.half_wheelbase_m());
-    [ac + ab, ac - ab, -(ac - ab), -(ac + ab)].map(|d| d / SPEED_M_PER_S)
-}
-
-/// Complex amplitude of every output for eta(t) = Re(e^{i w t}) by solving
-/// (K - w^2 M + i w C) X = (R + i w P) E directly.
-fn frequency_response(v: &Vehicle, omega: f64) -> Vec<C64> {
-    let c_zc = v.params.secondary_damping_from_zeta(ZETA);
-    let m = v.matrices([c_zc, c_zc]);
-    let iw = C64::new(0.0, omega);
-    let dyn_m = DMatrix::<C64>::from_fn(N_DOF, N_DOF, |i, j| {
-        C64::from(m.stiffness[(i, j)]) + iw * m.damping[(i, j)] - omega * omega * m.mass[(i, j)]
-    });
-    let leads = axle_leads_s(v);
-    let rhs = DVector::<C64>::from_fn(N_DOF, |i, _| {
-        (0..N_AXLES)
-            .map(|j| {
-                let e = C64::new(0.0, omega * leads[j]).exp();
-                (C64::from(m.input_stiffness[(i, j)]) + iw * m.input_damping[(i, j)]) * e
-            })
-            .sum()
-    });
-    let x = dyn_m.lu().solve(&rhs).unwrap();
-    let dot =
-        |row: &nalgebra::SVector<f64, N_DOF>| -> C64 { (0..N_DOF).map(|k| x[k] * row[k]).sum() };
-    let wab = w_ab().eval(iw);
-    let above = [Point::B1, Point::B2];
-    Output::all()
-        .iter()
-        .map(|o| match *o {
-            Output::CarbodyAcceleration(p) => -omega * omega * dot(&p.displacement_row(v)),
-            Output::WeightedAcceleration(p) => -omega * omega * dot(&p.displacement_row(v)) * wab,
-            Output::Coordinate(k) => x[k],
-            Output::Rate(k) => iw * x[k],
-            Output::Stroke(i) => dot(&v.secondary_stroke(i)),
-            Output::StrokeRate(i) => iw * dot(&v.secondary_stroke(i)),
-            Output::CarbodyVelocity(i) => iw * dot(&above[i].displacement_row(v)),
-        })
-        .collect()
-}
-
-/// Amplitude of a sinusoid of known frequency in `y` (least squares on cos, sin, 1).
-fn amplitude(y: &[f64], t0: f64, h: f64, omega: f64) -> f64 {
-    let mut n = nalgebra::Matrix3::<f64>::zeros();
-    let mut r = nalgebra::Vector3::<f64>::zeros();
-    for (k, yk) in y.iter().enumerate() {
-        let t = t0 + k as f64 * h;
-        let phi = nalgebra::Vector3::new((omega * t).cos(), (omega * t).sin(), 1.0);
-        n += phi * phi.transpose();
-        r += phi * *yk;
-    }
-    let c = n.lu().solve(&r).unwrap();
-    c[0].hypot(c[1])
-}
 
 /// Steady-state amplitudes of every output under a harmonic track at `f_hz`, with the
 /// axle inputs given as ramps between the exact samples (first-order hold) or held.
 fn simulated_amplitudes(f_hz: f64, h: f64, ramp: bool) -> Vec<f64> {
     let v = vehicle();
-    let leads = axle_leads_s(&v);
+    let leads = axle_leads_s(&v, SPEED_M_PER_S);
     let omega = 2.0 * PI * f_hz;
     let mut sim = Simulator::new(v, ZETA, h).unwrap();
     let eta = |j: usize, t: f64| (omega * (t + leads[j])).cos();
@@ -89,7 +25,7 @@ fn simulated_amplitudes(f_hz: f64, h: f64, ramp: bool) -> Vec<f64> {
     let window_periods = (4.0 * f_hz).ceil().max(4.0);
     let window_steps = (window_periods / f_hz / h).round() as usize;
     let mut record = vec![Vec::with_capacity(window_steps); Output::all().len()];
-    let mut t0 = 0.0;
+    let mut times = Vec::with_capacity(window_steps);
     for k in 0..settle_steps + window_steps {
         let t = sim.time_s();
         for j in 0..N_AXLES {
@@ -107,16 +43,14 @@ fn simulated_amplitudes(f_hz: f64, h: f64, ramp: bool) -> Vec<f64> {
         for j in 0..N_AXLES {
             sim.set_linear_input(j, eta(j, t1));
         }
-        if k == settle_steps {
-            t0 = t1;
-        }
         if k >= settle_steps {
+            times.push(t1);
             for (rec, y) in record.iter_mut().zip(sim.outputs().iter()) {
                 rec.push(*y);
             }
         }
     }
-    record.iter().map(|y| amplitude(y, t0, h, omega)).collect()
+    record.iter().map(|y| amplitude(&times, y, omega)).collect()
 }
 
 fn has_eta_feedthrough(o: Output) -> bool {
@@ -131,7 +65,8 @@ fn harmonic_steady_state_matches_frequency_response_from_half_to_twenty_hz() {
     let mut worst = (0.0, String::new());
     for i in 0..13 {
         let f_hz = 0.5 * (40.0f64).powf(i as f64 / 12.0);
-        let expected = frequency_response(&v, 2.0 * PI * f_hz);
+        let leads = axle_leads_s(&v, SPEED_M_PER_S);
+        let expected = frequency_response(&v, ZETA, 2.0 * PI * f_hz, &leads);
         for ramp in [true, false] {
             let got = simulated_amplitudes(f_hz, h, ramp);
             for (k, o) in Output::all().iter().enumerate() {

@@ -1,0 +1,289 @@
+/* A plain C11 FMI 2.0 co-simulation host for railride (tests/host_c.rs runs it under
+ * valgrind). It includes the official FMI 2.0 headers and the generated railride.h, so
+ * the generated declarations must agree with the standard's; it loads the library with
+ * dlopen, runs two instances, saves, serializes and restores states, exercises error
+ * paths, and checks results: linearity between the instances and bit-identical
+ * replays after a restore.
+ *
+ * usage: host LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS VR_ZETA
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <dlfcn.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+#include "railride.h"
+
+/* The generated declarations have the standard's function types (checked at compile
+ * time without referencing the symbols: sizeof does not evaluate its operand). */
+#define SAME_TYPE(name) (void)sizeof((name##TYPE *)0 == &name)
+
+static int failures = 0;
+static int checks = 0;
+static int errors_logged = 0;
+
+#define CHECK(cond, ...)                                                                   \
+    do {                                                                                   \
+        checks++;                                                                          \
+        if (!(cond)) {                                                                     \
+            failures++;                                                                    \
+            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__);                         \
+            fprintf(stderr, __VA_ARGS__);                                                  \
+            fprintf(stderr, "\n");                                                         \
+        }                                                                                  \
+    } while (0)
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    char text[2048];
+    va_list args;
+    (void)env;
+    va_start(args, message);
+    vsnprintf(text, sizeof text, message, args);
+    va_end(args);
+    if (status >= fmi2Error) {
+        errors_logged++;
+    }
+    if (getenv("RAILRIDE_HOST_VERBOSE")) {
+        fprintf(stderr, "[%s] %s (%d): %s\n", name ? name : "?", category, (int)status, text);
+    }
+}
+
+typedef struct {
+    fmi2GetVersionTYPE *GetVersion;
+    fmi2GetTypesPlatformTYPE *GetTypesPlatform;
+    fmi2InstantiateTYPE *Instantiate;
+    fmi2FreeInstanceTYPE *FreeInstance;
+    fmi2SetupExperimentTYPE *SetupExperiment;
+    fmi2EnterInitializationModeTYPE *EnterInitializationMode;
+    fmi2ExitInitializationModeTYPE *ExitInitializationMode;
+    fmi2TerminateTYPE *Terminate;
+    fmi2ResetTYPE *Reset;
+    fmi2GetRealTYPE *GetReal;
+    fmi2SetRealTYPE *SetReal;
+    fmi2GetFMUstateTYPE *GetFMUstate;
+    fmi2SetFMUstateTYPE *SetFMUstate;
+    fmi2FreeFMUstateTYPE *FreeFMUstate;
+    fmi2SerializedFMUstateSizeTYPE *SerializedFMUstateSize;
+    fmi2SerializeFMUstateTYPE *SerializeFMUstate;
+    fmi2DeSerializeFMUstateTYPE *DeSerializeFMUstate;
+    fmi2DoStepTYPE *DoStep;
+    fmi2SetRealInputDerivativesTYPE *SetRealInputDerivatives;
+    fmi2GetDirectionalDerivativeTYPE *GetDirectionalDerivative;
+} Api;
+
+static void *load(void *lib, const char *name) {
+    void *sym = dlsym(lib, name);
+    CHECK(sym != NULL, "symbol %s is missing", name);
+    return sym;
+}
+
+/* memcpy: ISO C has no conversion from object pointers to function pointers. */
+#define LOAD(field, name)                                                                  \
+    do {                                                                                   \
+        void *sym = load(lib, name);                                                       \
+        memcpy(&api.field, &sym, sizeof api.field);                                        \
+    } while (0)
+
+#define N_MAX 64
+#define H 1e-3
+
+static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
+
+static fmi2Component start(const Api *api, const char *name, const char *guid,
+                           unsigned vr_eta, double eta0) {
+    fmi2ValueReference vr[4];
+    fmi2Real eta[4];
+    int j;
+    fmi2Component c = api->Instantiate(name, fmi2CoSimulation, guid, "file:///tmp", &callbacks,
+                                       fmi2False, fmi2False);
+    CHECK(c != NULL, "fmi2Instantiate(%s) returned NULL", name);
+    if (!c) {
+        return NULL;
+    }
+    CHECK(api->SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK, "setup");
+    CHECK(api->EnterInitializationMode(c) == fmi2OK, "enter init");
+    for (j = 0; j < 4; j++) {
+        vr[j] = vr_eta + (unsigned)j;
+        eta[j] = eta0;
+    }
+    CHECK(api->SetReal(c, vr, 4, eta) == fmi2OK, "set initial eta");
+    CHECK(api->ExitInitializationMode(c) == fmi2OK, "exit init");
+    return c;
+}
+
+/* n steps from step index k0 with eta_j(t) = amp * sin(2 pi 1.7 (t - 0.1 j)); outputs
+ * after every step go to out[step][output]. */
+static void run(const Api *api, fmi2Component c, unsigned vr_eta, unsigned vr_out, size_t n_out,
+                double amp, int k0, int n, double (*out)[N_MAX]) {
+    fmi2ValueReference vr[4], ovr[N_MAX];
+    fmi2Real eta[4];
+    int k, j;
+    size_t i;
+    for (i = 0; i < n_out; i++) {
+        ovr[i] = vr_out + (unsigned)i;
+    }
+    for (k = k0; k < k0 + n; k++) {
+        double t = k * H;
+        for (j = 0; j < 4; j++) {
+            vr[j] = vr_eta + (unsigned)j;
+            eta[j] = amp * sin(2.0 * 3.141592653589793 * 1.7 * (t - 0.1 * j));
+        }
+        CHECK(api->SetReal(c, vr, 4, eta) == fmi2OK, "set eta at step %d", k);
+        CHECK(api->DoStep(c, t, H, fmi2True) == fmi2OK, "step %d", k);
+        CHECK(api->GetReal(c, ovr, n_out, out[k - k0]) == fmi2OK, "outputs at step %d", k);
+    }
+}
+
+int main(int argc, char **argv) {
+    Api api;
+    void *lib;
+    const char *guid;
+    unsigned vr_eta, vr_out, vr_zeta;
+    size_t n_out, i, size = 0;
+    fmi2Component a, b;
+    fmi2FMUstate saved = NULL, copy = NULL;
+    fmi2Byte *bytes;
+    static double ya[2000][N_MAX], yb[2000][N_MAX], yr[1000][N_MAX];
+    int k, bad;
+    double largest = 0.0;
+
+    SAME_TYPE(fmi2GetVersion);
+    SAME_TYPE(fmi2Instantiate);
+    SAME_TYPE(fmi2DoStep);
+    SAME_TYPE(fmi2GetDirectionalDerivative);
+    SAME_TYPE(fmi2DeSerializeFMUstate);
+    SAME_TYPE(fmi2SetDebugLogging);
+    SAME_TYPE(fmi2GetStringStatus);
+
+    if (argc != 7) {
+        fprintf(stderr, "usage: host LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS VR_ZETA\n");
+        return 2;
+    }
+    guid = argv[2];
+    vr_eta = (unsigned)atoi(argv[3]);
+    vr_out = (unsigned)atoi(argv[4]);
+    n_out = (size_t)atoi(argv[5]);
+    vr_zeta = (unsigned)atoi(argv[6]);
+    if (n_out > N_MAX) {
+        return 2;
+    }
+    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+        fprintf(stderr, "dlopen: %s\n", dlerror());
+        return 2;
+    }
+    LOAD(GetVersion, "fmi2GetVersion");
+    LOAD(GetTypesPlatform, "fmi2GetTypesPlatform");
+    LOAD(Instantiate, "fmi2Instantiate");
+    LOAD(FreeInstance, "fmi2FreeInstance");
+    LOAD(SetupExperiment, "fmi2SetupExperiment");
+    LOAD(EnterInitializationMode, "fmi2EnterInitializationMode");
+    LOAD(ExitInitializationMode, "fmi2ExitInitializationMode");
+    LOAD(Terminate, "fmi2Terminate");
+    LOAD(Reset, "fmi2Reset");
+    LOAD(GetReal, "fmi2GetReal");
+    LOAD(SetReal, "fmi2SetReal");
+    LOAD(GetFMUstate, "fmi2GetFMUstate");
+    LOAD(SetFMUstate, "fmi2SetFMUstate");
+    LOAD(FreeFMUstate, "fmi2FreeFMUstate");
+    LOAD(SerializedFMUstateSize, "fmi2SerializedFMUstateSize");
+    LOAD(SerializeFMUstate, "fmi2SerializeFMUstate");
+    LOAD(DeSerializeFMUstate, "fmi2DeSerializeFMUstate");
+    LOAD(DoStep, "fmi2DoStep");
+    LOAD(SetRealInputDerivatives, "fmi2SetRealInputDerivatives");
+    LOAD(GetDirectionalDerivative, "fmi2GetDirectionalDerivative");
+    if (failures) {
+        return 1;
+    }
+    CHECK(strcmp(api.GetVersion(), fmi2Version) == 0, "version %s", api.GetVersion());
+    CHECK(strcmp(api.GetTypesPlatform(), fmi2TypesPlatform) == 0, "types platform");
+
+    /* wrong GUID and wrong type: NULL with a log line */
+    k = errors_logged;
+    CHECK(api.Instantiate("x", fmi2CoSimulation, "{wrong}", "", &callbacks, 0, 0) == NULL,
+          "a wrong GUID is accepted");
+    CHECK(api.Instantiate("x", fmi2ModelExchange, guid, "", &callbacks, 0, 0) == NULL,
+          "Model Exchange is accepted");
+    CHECK(errors_logged == k + 2, "no log line for a rejected instantiation");
+
+    /* two instances side by side; b sees twice the irregularity of a */
+    a = start(&api, "a", guid, vr_eta, 1e-3);
+    b = start(&api, "b", guid, vr_eta, 2e-3);
+    if (!a || !b) {
+        return 1;
+    }
+    run(&api, a, vr_eta, vr_out, n_out, 1e-3, 0, 1000, ya);
+    run(&api, b, vr_eta, vr_out, n_out, 2e-3, 0, 1000, yb);
+    bad = 0;
+    for (k = 0; k < 1000; k++) {
+        for (i = 0; i < n_out; i++) {
+            double scale = fabs(ya[k][i]) + 1e-12;
+            if (fabs(yb[k][i] - 2.0 * ya[k][i]) > 1e-9 * scale + 1e-15) {
+                bad++;
+            }
+            if (fabs(ya[k][i]) > largest && i == 0) {
+                largest = fabs(ya[k][i]);
+            }
+        }
+    }
+    CHECK(bad == 0, "%d outputs are not linear in the input", bad);
+    CHECK(largest > 1e-3, "the carbody does not move (|acc_C| <= %g)", largest);
+
+    /* save a, serialize it, continue, restore, replay: bit-identical */
+    CHECK(api.GetFMUstate(a, &saved) == fmi2OK && saved != NULL, "get state");
+    CHECK(api.SerializedFMUstateSize(a, saved, &size) == fmi2OK && size > 0, "size");
+    bytes = malloc(size);
+    CHECK(api.SerializeFMUstate(a, saved, bytes, size) == fmi2OK, "serialize");
+    run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, ya);
+    CHECK(api.SetFMUstate(a, saved) == fmi2OK, "set state");
+    run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, yr);
+    CHECK(memcmp(ya, yr, sizeof yr) == 0, "a replay after fmi2SetFMUstate differs");
+
+    /* the serialized state of a, restored into b, gives a's results exactly */
+    CHECK(api.DeSerializeFMUstate(b, bytes, size, &copy) == fmi2OK, "deserialize");
+    CHECK(api.SetFMUstate(b, copy) == fmi2OK, "set a's state into b");
+    run(&api, b, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, yr);
+    CHECK(memcmp(ya, yr, sizeof yr) == 0, "b restored from a's bytes differs from a");
+
+    /* error paths: corrupt bytes, output set, wrong time; then recovery */
+    {
+        fmi2FMUstate none = NULL;
+        fmi2ValueReference out_vr = vr_out, zeta_vr = vr_zeta;
+        fmi2Real v = 1.0, nan = NAN, before, after;
+        k = errors_logged;
+        bytes[size / 2] ^= 0x10;
+        CHECK(api.DeSerializeFMUstate(b, bytes, size, &none) == fmi2Error && none == NULL,
+              "corrupt bytes accepted");
+        CHECK(api.DeSerializeFMUstate(b, bytes, size / 2, &none) == fmi2Error, "truncated");
+        CHECK(api.SetFMUstate(b, copy) == fmi2OK, "recover b");
+        CHECK(api.SetReal(a, &out_vr, 1, &v) == fmi2Error, "an output was set");
+        CHECK(api.SetFMUstate(a, saved) == fmi2OK, "recover a");
+        CHECK(api.GetReal(a, &zeta_vr, 1, &before) == fmi2OK, "read zeta");
+        CHECK(api.SetReal(a, &zeta_vr, 1, &nan) == fmi2Error, "NaN zeta accepted");
+        CHECK(api.GetReal(a, &zeta_vr, 1, &after) == fmi2OK && after == before,
+              "a rejected value was stored");
+        CHECK(api.SetFMUstate(a, saved) == fmi2OK, "recover a after the NaN");
+        CHECK(api.DoStep(a, 0.5, H, fmi2True) == fmi2Error, "a step at the wrong time");
+        CHECK(api.DoStep(a, 1.0, H, fmi2True) == fmi2Error, "a step in the error state");
+        CHECK(api.SetFMUstate(a, saved) == fmi2OK, "recover a again");
+        CHECK(api.DoStep(a, 1.0, H, fmi2True) == fmi2OK, "a step after recovery");
+        CHECK(errors_logged == k + 6, "error paths without log lines (%d)", errors_logged - k);
+        CHECK(api.DoStep(NULL, 0.0, H, fmi2True) == fmi2Error, "NULL instance");
+    }
+
+    CHECK(api.FreeFMUstate(a, &saved) == fmi2OK && saved == NULL, "free state");
+    CHECK(api.FreeFMUstate(b, &copy) == fmi2OK && copy == NULL, "free copy");
+    CHECK(api.Terminate(a) == fmi2OK, "terminate a");
+    CHECK(api.Reset(b) == fmi2OK, "reset b");
+    api.FreeInstance(a);
+    api.FreeInstance(b);
+    free(bytes);
+    dlclose(lib);
+    printf("host: %d checks, %d failed\n", checks, failures);
+    return failures == 0 ? 0 : 1;
+}

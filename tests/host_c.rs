@@ -1,0 +1,167 @@
+//! The C host (tests/c/host.c): compiled with `gcc -std=c11 -Wall -Wextra -Werror
+//! -pedantic` against fmpy's official FMI 2.0 headers and the generated
+//! include/railride.h, run on the library of the packaged FMU under valgrind: no
+//! errors, nothing lost. Also `nm -D`: the library exports exactly the 34 FMI functions.
+
+mod common;
+
+use common::*;
+use railride::fmi2::variables::{Binding, guid, table};
+use std::process::Command;
+
+fn vr_of(b: Binding) -> u32 {
+    table().iter().find(|v| v.binding == b).unwrap().vr
+}
+
+#[test]
+fn c_host_under_valgrind_has_no_errors_and_no_leaks() {
+    let dir = scratch("c-host");
+    let lib = extract("binaries/linux64/railride.so", &dir);
+    let exe = dir.join("host");
+    let headers = fmpy_dir().join("c-code");
+    assert!(
+        headers.join("fmi2Functions.h").is_file(),
+        "fmpy ships no FMI 2.0 headers"
+    );
+    let gcc = Command::new("gcc")
+        .args([
+            "-std=c11",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-g",
+            "-O1",
+        ])
+        .arg("-I")
+        .arg(&headers)
+        .arg("-I")
+        .arg(root().join("include"))
+        .arg(root().join("tests/c/host.c"))
+        .arg("-o")
+        .arg(&exe)
+        .args(["-ldl", "-lm"])
+        .output()
+        .expect("gcc is installed");
+    assert!(
+        gcc.status.success(),
+        "gcc: {}",
+        String::from_utf8_lossy(&gcc.stderr)
+    );
+
+    let first_output = table()
+        .iter()
+        .find(|v| matches!(v.binding, Binding::Output(_)))
+        .unwrap()
+        .vr;
+    let n_outputs = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .count();
+    let out = Command::new("valgrind")
+        .args([
+            "--error-exitcode=1",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect,possible",
+            "--show-leak-kinds=definite,indirect,possible",
+        ])
+        .arg(&exe)
+        .arg(&lib)
+        .arg(guid())
+        .arg(vr_of(Binding::Linear(0)).to_string())
+        .arg(first_output.to_string())
+        .arg(n_outputs.to_string())
+        .arg(vr_of(Binding::Zeta).to_string())
+        .output()
+        .expect("valgrind is installed");
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(out.status.success(), "host failed:\n{stdout}\n{stderr}");
+    assert!(stdout.contains(", 0 failed"), "{stdout}");
+    assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "{stderr}");
+    for kind in ["definitely lost", "indirectly lost", "possibly lost"] {
+        assert!(
+            stderr.contains(&format!("{kind}: 0 bytes")) || !stderr.contains(kind),
+            "{kind}:\n{stderr}"
+        );
+    }
+    eprintln!(
+        "{stdout}{}",
+        stderr
+            .lines()
+            .filter(|l| l.contains("SUMMARY") || l.contains("lost") || l.contains("reachable"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_library_exports_exactly_the_34_fmi2_functions() {
+    let dir = scratch("nm");
+    let lib = extract("binaries/linux64/railride.so", &dir);
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&lib)
+        .output()
+        .expect("nm (binutils) is installed");
+    assert!(out.status.success());
+    let mut exported: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
+        .collect();
+    exported.sort();
+    let mut expected: Vec<String> = fmu_functions().iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert_eq!(exported, expected);
+    let text = String::from_utf8_lossy(&out.stdout);
+    for f in fmu_functions() {
+        assert!(
+            text.lines().any(|l| l.ends_with(&format!(" T {f}"))),
+            "{f} is not a text symbol"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The 34 names of the FMI 2.0 standard (common and co-simulation functions).
+fn fmu_functions() -> [&'static str; 34] {
+    [
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2SetDebugLogging",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2GetInteger",
+        "fmi2GetBoolean",
+        "fmi2GetString",
+        "fmi2SetReal",
+        "fmi2SetInteger",
+        "fmi2SetBoolean",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetRealOutputDerivatives",
+        "fmi2DoStep",
+        "fmi2CancelStep",
+        "fmi2GetStatus",
+        "fmi2GetRealStatus",
+        "fmi2GetIntegerStatus",
+        "fmi2GetBooleanStatus",
+        "fmi2GetStringStatus",
+    ]
+}

@@ -1,0 +1,218 @@
+//! fmpy as a real FMI 2.0 host: `fmpy validate`, and `simulate_fmu` with harmonic and
+//! recorded track inputs, checked against the library's own routes (the frequency
+//! response by a direct complex solve, and the library simulator driven the same way).
+
+mod common;
+
+use common::*;
+use railride::sim::{Output, Simulator};
+use std::f64::consts::PI;
+use std::path::Path;
+use std::process::Command;
+
+fn write_inputs(path: &Path, t: &[f64], eta: &[[f64; 4]]) {
+    let mut s = String::from("time,track.eta_1,track.eta_2,track.eta_3,track.eta_4\n");
+    for (tk, e) in t.iter().zip(eta) {
+        s.push_str(&format!(
+            "{tk:e},{:e},{:e},{:e},{:e}\n",
+            e[0], e[1], e[2], e[3]
+        ));
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+/// (column names, rows) of the result CSV.
+fn run_fmpy(
+    name: &str,
+    t: &[f64],
+    eta: &[[f64; 4]],
+    step: f64,
+    ramps: bool,
+) -> (Vec<String>, Vec<Vec<f64>>) {
+    let dir = scratch(name);
+    let (input, output) = (dir.join("input.csv"), dir.join("output.csv"));
+    write_inputs(&input, t, eta);
+    let script = root().join("tests/python/host_fmpy.py");
+    let out = Command::new(python())
+        .arg(script)
+        .arg(fmu_path())
+        .arg(&input)
+        .arg(&output)
+        .arg(format!("{:e}", t[t.len() - 1]))
+        .arg(format!("{step:e}"))
+        .arg(if ramps { "ramps" } else { "simulate" })
+        .output()
+        .expect("RAILRIDE_PYTHON runs");
+    assert!(
+        out.status.success(),
+        "fmpy failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&output).unwrap();
+    let mut lines = text.lines();
+    let names = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let _ = std::fs::remove_dir_all(&dir);
+    (names, rows)
+}
+
+fn output_names() -> Vec<String> {
+    railride::fmi2::variables::table()
+        .into_iter()
+        .filter(|v| matches!(v.binding, railride::fmi2::variables::Binding::Output(_)))
+        .map(|v| v.name)
+        .collect()
+}
+
+#[test]
+fn fmpy_validate_finds_no_problems() {
+    let out = Command::new(python())
+        .args(["-m", "fmpy.cli", "validate"])
+        .arg(fmu_path())
+        .output()
+        .expect("RAILRIDE_PYTHON runs");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && text.contains("No problems found"),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn fmpy_harmonic_track_matches_the_frequency_response() {
+    let v = vehicle();
+    let leads = axle_leads_s(&v, SPEED_M_PER_S);
+    let h = 1e-3;
+    let eta0 = 1e-3;
+    for f_hz in [1.0, 4.0, 12.0] {
+        let omega = 2.0 * PI * f_hz;
+        let n = 30_000;
+        let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
+        let eta: Vec<[f64; 4]> = t
+            .iter()
+            .map(|tk| std::array::from_fn(|j| eta0 * (omega * (tk + leads[j])).cos()))
+            .collect();
+        let (names, rows) = run_fmpy(&format!("harmonic-{f_hz}"), &t, &eta, h, false);
+        let expected = frequency_response(&v, ZETA, omega, &leads);
+        let window: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] >= 22.0).collect();
+        let times: Vec<f64> = window.iter().map(|r| r[0]).collect();
+        for (k, o) in Output::all().iter().enumerate() {
+            // inputs are held over each step here: outputs that see eta directly are
+            // checked with ramps in tests/sim_physics.rs
+            if matches!(o, Output::CarbodyAcceleration(_) | Output::StrokeRate(_))
+                || matches!(o, Output::Rate(i) if *i >= 3)
+            {
+                continue;
+            }
+            let col = names.iter().position(|n| *n == output_names()[k]).unwrap();
+            let y: Vec<f64> = window.iter().map(|r| r[col]).collect();
+            let got = amplitude(&times, &y, omega);
+            let want = eta0 * expected[k].norm();
+            let err = (got - want).abs() / want;
+            assert!(
+                err < 5e-3,
+                "{} at {f_hz} Hz: fmpy {got}, FRF {want} ({err})",
+                names[col]
+            );
+        }
+    }
+}
+
+/// The recorded track under the four axles, sampled every 2^-10 s (exact in binary, so
+/// fmpy's interpolation hits the samples).
+fn recorded_inputs() -> (f64, Vec<f64>, Vec<[f64; 4]>) {
+    let h = 1.0 / 1024.0;
+    let leads = axle_leads_s(&vehicle(), SPEED_M_PER_S);
+    let (ds, s0) = (0.05, 30.0);
+    let profile = recorded_profile(20_000);
+    let n = 6 * 1024;
+    let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
+    let eta = t
+        .iter()
+        .map(|tk| {
+            std::array::from_fn(|j| interpolate(&profile, ds, s0 + SPEED_M_PER_S * (tk + leads[j])))
+        })
+        .collect();
+    (h, t, eta)
+}
+
+/// Runs the library simulator over the same samples (held, or ramps to the next
+/// sample) and returns the largest difference to the host's outputs relative to each
+/// output's range.
+fn compare_with_library(
+    names: &[String],
+    rows: &[Vec<f64>],
+    eta: &[[f64; 4]],
+    h: f64,
+    ramps: bool,
+) -> f64 {
+    assert_eq!(rows.len(), eta.len());
+    let mut sim = Simulator::new(vehicle(), ZETA, h).unwrap();
+    for j in 0..4 {
+        sim.set_linear_input(j, eta[0][j]);
+    }
+    sim.settle();
+    let cols: Vec<usize> = output_names()
+        .iter()
+        .map(|nm| names.iter().position(|n| n == nm).unwrap())
+        .collect();
+    let scale: Vec<f64> = cols
+        .iter()
+        .map(|c| {
+            rows.iter()
+                .fold(0.0f64, |m, r| m.max(r[*c].abs()))
+                .max(1e-300)
+        })
+        .collect();
+    let acc_c = Output::CarbodyAcceleration(railride::Point::C).index();
+    assert!(scale[acc_c] > 1e-3, "the run is excited: {}", scale[acc_c]);
+    let mut worst = 0.0f64;
+    for k in 0..eta.len() {
+        let y = *sim.outputs();
+        for (i, c) in cols.iter().enumerate() {
+            worst = worst.max((rows[k][*c] - y[i]).abs() / scale[i]);
+        }
+        if k + 1 == eta.len() {
+            break;
+        }
+        for j in 0..4 {
+            sim.set_linear_input(j, eta[k][j]);
+            sim.set_linear_rate(
+                j,
+                if ramps {
+                    (eta[k + 1][j] - eta[k][j]) / h
+                } else {
+                    0.0
+                },
+            );
+        }
+        // the host reads the outputs after its step, before it sets the next inputs
+        sim.step(h).unwrap();
+    }
+    worst
+}
+
+#[test]
+fn fmpy_simulate_with_a_recorded_track_matches_the_library() {
+    let (h, t, eta) = recorded_inputs();
+    let (names, rows) = run_fmpy("recorded", &t, &eta, h, false);
+    let worst = compare_with_library(&names, &rows, &eta, h, false);
+    assert!(
+        worst < 1e-9,
+        "largest difference relative to the signal range: {worst}"
+    );
+}
+
+#[test]
+fn fmpy_slave_with_input_derivatives_matches_the_library() {
+    let (h, t, eta) = recorded_inputs();
+    let (names, rows) = run_fmpy("ramps", &t, &eta, h, true);
+    let worst = compare_with_library(&names, &rows, &eta, h, true);
+    assert!(
+        worst < 1e-9,
+        "largest difference relative to the signal range: {worst}"
+    );
+}
