@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh clone: Python hosts into .venv, the FMU, then every
 # Rust test (unit, integration, host tests, doc tests) in release mode.
+# Needs: python3 (venv), gcc, valgrind, binutils (nm), and libclang for the `fmi`
+# dev-dependency's bindgen (Debian: libclang1-14 libclang-common-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python_venv=".venv"
@@ -9,4 +11,6 @@ if [ ! -x "$python_venv/bin/python" ]; then
 fi
 "$python_venv/bin/python" -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
 export RAILRIDE_PYTHON="$PWD/$python_venv/bin/python"
+# The host tests load target/fmu/railride.fmu: build and validate it first.
+cargo run --release -p fmu-build
 cargo test --workspace --release "$@"

@@ -2,6 +2,9 @@
 //! recorded track inputs, checked against the library's own routes (the frequency
 //! response by a direct complex solve, and the library simulator driven the same way).
 
+// Loops over the four axles index several arrays at once.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::*;

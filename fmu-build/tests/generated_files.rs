@@ -1,0 +1,91 @@
+//! The checked-in modelDescription/modelDescription.xml and include/railride.h must be
+//! what fmu-build generates from the current sources. `BLESS=1 cargo test -p fmu-build`
+//! rewrites them.
+
+use fmu_build::{
+    HEADER_PATH, MODEL_DESCRIPTION_PATH, header, model_description, workspace_root, xml,
+};
+
+fn check(path: &str, fresh: &str) {
+    let file = workspace_root().join(path);
+    if std::env::var_os("BLESS").is_some_and(|v| v == "1") {
+        std::fs::create_dir_all(file.parent().unwrap()).unwrap();
+        std::fs::write(&file, fresh).unwrap();
+        return;
+    }
+    let current = std::fs::read_to_string(&file).unwrap_or_default();
+    assert!(
+        current == fresh,
+        "{path} is stale: run `cargo run --release -p fmu-build` or `BLESS=1 cargo test -p fmu-build`"
+    );
+}
+
+#[test]
+fn model_description_is_current() {
+    check(MODEL_DESCRIPTION_PATH, &model_description());
+}
+
+#[test]
+fn header_is_current() {
+    check(HEADER_PATH, &header());
+}
+
+#[test]
+fn model_description_parses_back_and_matches_the_table() {
+    let md = xml::parse(&model_description()).unwrap();
+    let table = railride::fmi2::variables::table();
+    assert_eq!(md.model_variables.variables.len(), table.len());
+    for (sv, v) in md.model_variables.variables.iter().zip(&table) {
+        assert_eq!(sv.name, v.name);
+        assert_eq!(sv.value_reference, v.vr);
+        assert_eq!(sv.real.unit, v.unit);
+        assert_eq!(sv.real.start, v.start);
+    }
+    // every output is in Outputs and InitialUnknowns, in order
+    let outputs: Vec<usize> = table
+        .iter()
+        .filter(|v| v.causality.as_str() == "output")
+        .map(|v| v.vr as usize + 1)
+        .collect();
+    let listed: Vec<usize> = md
+        .model_structure
+        .outputs
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    assert_eq!(listed, outputs);
+    let initial: Vec<usize> = md
+        .model_structure
+        .initial_unknowns
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    assert_eq!(initial, outputs);
+    // weighted accelerations depend on no input directly, carbody accelerations on all
+    for u in &md.model_structure.outputs.unknowns {
+        let name = &table[u.index - 1].name;
+        let deps = u.dependencies.as_deref().unwrap();
+        if name.starts_with("comfort.") || name.starts_with("coordinates.") {
+            assert_eq!(deps, "", "{name}");
+        }
+        if name.starts_with("carbody.acc_") {
+            assert_eq!(deps.split(' ').count(), 8, "{name}");
+        }
+    }
+    assert_eq!(md.default_experiment.step_size, 1e-3);
+}
+
+#[test]
+fn header_declares_every_function_with_the_official_types() {
+    let h = header();
+    for f in fmu_build::FMI2_FUNCTIONS {
+        assert!(h.contains(&format!("{f}(")), "{f} is not declared");
+    }
+    assert!(h.contains("#include \"fmi2Functions.h\""));
+    assert!(
+        !h.contains("struct fmi2"),
+        "types must be the official typedefs"
+    );
+}
