@@ -232,10 +232,10 @@ pub const LEGAL: [(Function, u16); 31] = [
 impl Function {
     /// Whether the function may be called in `state`.
     pub fn allowed_in(self, state: State) -> bool {
-        LEGAL
-            .iter()
-            .find(|(f, _)| *f == self)
-            .is_some_and(|(_, bits)| bits & state.bit() != 0)
+        // LEGAL lists the functions in declaration order (checked by a test)
+        let (f, bits) = LEGAL[self as usize];
+        debug_assert_eq!(f, self);
+        bits & state.bit() != 0
     }
 
     /// The C name.
@@ -258,6 +258,7 @@ mod tests {
         let all = Function::all();
         for (i, f) in all.iter().enumerate() {
             assert!(!all[i + 1..].contains(f));
+            assert_eq!(*f as usize, i, "LEGAL follows the declaration order");
         }
         assert!(Function::DoStep.allowed_in(StepComplete));
         assert!(!Function::DoStep.allowed_in(InitializationMode));

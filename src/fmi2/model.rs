@@ -14,7 +14,7 @@ use crate::fmi2::variables::{
 };
 use crate::model::matrices::Vehicle;
 use crate::model::params::VehicleParams;
-use crate::sim::system::{CoachSystem, NU, NX, Operating};
+use crate::sim::system::{CoachSystem, NU, NX, NY, Operating};
 use crate::sim::{Output, Simulator};
 
 /// Default communication step [s] (the DefaultExperiment's).
@@ -24,6 +24,9 @@ pub const DEFAULT_STEP_S: f64 = 1e-3;
 #[derive(Debug, Clone)]
 pub struct Model {
     table: Vec<Variable>,
+    /// Position in the output vector of each value reference (`NOT_OUTPUT` otherwise),
+    /// so that reading outputs is an index, not a search.
+    output_slot: Vec<u8>,
     params: VehicleParams,
     speed_m_per_s: f64,
     sim: Simulator,
@@ -51,13 +54,24 @@ fn check_finite(name: &str, v: f64) -> Result<(), FmiError> {
     }
 }
 
+const NOT_OUTPUT: u8 = u8::MAX;
+
 impl Model {
     /// The model with every variable at its start value.
     pub fn new() -> Self {
         let params = VehicleParams::default();
         let vehicle = Vehicle::new(&params).expect("the default vehicle is valid");
+        let table = table();
+        let output_slot = table
+            .iter()
+            .map(|v| match v.binding {
+                Binding::Output(o) => o.index() as u8,
+                _ => NOT_OUTPUT,
+            })
+            .collect();
         Self {
-            table: table(),
+            output_slot,
+            table,
             params,
             speed_m_per_s: DEFAULT_SPEED_M_PER_S,
             sim: Simulator::new(vehicle, DEFAULT_ZETA_C, DEFAULT_STEP_S)
@@ -153,23 +167,32 @@ impl Model {
 
     /// fmi2GetReal in `state`.
     pub fn get_real(&mut self, state: State, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+        let mut any_output = false;
         for vr in vrs {
-            self.variable(*vr)?;
+            match self.output_slot.get(*vr as usize) {
+                None => return Err(self.variable(*vr).expect_err("unknown")),
+                Some(slot) => any_output |= *slot != NOT_OUTPUT,
+            }
         }
-        if vrs
-            .iter()
-            .any(|vr| matches!(self.table[*vr as usize].binding, Binding::Output(_)))
-        {
+        let y = if any_output {
             self.ensure_current(state)?;
-        }
+            *self.sim.outputs()
+        } else {
+            [0.0; NY]
+        };
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = match self.table[*vr as usize].binding {
-                Binding::Vehicle(field) => *self.params.value_mut(field).expect("field"),
-                Binding::Zeta => self.sim.zeta_c(),
-                Binding::Speed => self.speed_m_per_s,
-                Binding::Linear(j) => self.sim.inputs().linear[j],
-                Binding::DampingFactor(i) => self.sim.inputs().damping_factor[i],
-                Binding::Output(y) => self.sim.outputs()[y.index()],
+            let slot = self.output_slot[*vr as usize];
+            *o = if slot != NOT_OUTPUT {
+                y[slot as usize]
+            } else {
+                match self.table[*vr as usize].binding {
+                    Binding::Vehicle(field) => *self.params.value_mut(field).expect("field"),
+                    Binding::Zeta => self.sim.zeta_c(),
+                    Binding::Speed => self.speed_m_per_s,
+                    Binding::Linear(j) => self.sim.inputs().linear[j],
+                    Binding::DampingFactor(i) => self.sim.inputs().damping_factor[i],
+                    Binding::Output(_) => unreachable!("outputs have a slot"),
+                }
             };
         }
         Ok(())

@@ -38,27 +38,56 @@ impl Key {
     }
 }
 
-/// One discretised system, stored column by column in the block structure of the
-/// system so that a step is a few short, contiguous multiply-adds (no allocation):
-/// the vehicle does not see the filters, and each filter sees the vehicle and itself.
+/// Rows handled together: eight accumulators stay in registers over a whole row block.
+const LANES: usize = 8;
+/// One column segment of a row block.
+type Lane = [f64; LANES];
+/// Padded state length: vehicle rows 0..14 (+2 zero rows), filters at rows 16, 24, 32,
+/// so that every filter is exactly one row block.
+const NXP: usize = 40;
+/// Row blocks of the state.
+const STATE_BLOCKS: usize = NXP / LANES;
+/// First padded row of the filters.
+const FILTER_ROW: usize = 16;
+/// Row blocks of the outputs (26 padded to 32).
+const OUTPUT_BLOCKS: usize = 4;
+
+/// Position of state `i` in the padded layout.
+fn padded(i: usize) -> usize {
+    if i < N_VEHICLE {
+        i
+    } else {
+        i - N_VEHICLE + FILTER_ROW
+    }
+}
+
+/// One discretised system, stored in row blocks of eight in the block structure of the
+/// system, so that a step is a few short, register-resident multiply-adds with no
+/// allocation: the vehicle does not see the filters, and each filter sees the vehicle
+/// and itself.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Discrete {
     /// What this was computed for.
     pub key: Key,
-    /// Columns of Phi for the vehicle states (all rows).
-    phi_vehicle: [[f64; NX]; N_VEHICLE],
-    /// Phi of each filter on its own states: `[filter][column][row]`.
-    phi_filter: [[[f64; N_FILTER]; N_FILTER]; 3],
-    /// Columns of Gamma0 (held inputs).
-    gamma0: [[f64; NX]; NU],
-    /// Columns of Gamma1 (input rates).
-    gamma1: [[f64; NX]; NU],
-    /// Columns of C for the vehicle states.
-    c_vehicle: [[f64; NY]; N_VEHICLE],
+    /// Phi on the vehicle states: `[row block][vehicle column]`.
+    phi_vehicle: [[Lane; N_VEHICLE]; STATE_BLOCKS],
+    /// Phi of each filter on its own states: `[filter][column]`.
+    phi_filter: [[Lane; N_FILTER]; 3],
+    /// Gamma0 (held inputs): `[row block][input]`.
+    gamma0: [[Lane; NU]; STATE_BLOCKS],
+    /// Gamma1 (input rates): `[row block][input]`.
+    gamma1: [[Lane; NU]; STATE_BLOCKS],
+    /// C on the vehicle states: `[output block][k]` for the k-th column of the block
+    /// that is not all zero (coordinates, rates and strokes are sparse rows).
+    c_vehicle: [[Lane; N_VEHICLE]; OUTPUT_BLOCKS],
+    /// Which vehicle column each entry of `c_vehicle` is, and how many there are.
+    c_columns: [([u8; N_VEHICLE], usize); OUTPUT_BLOCKS],
     /// Weighted output of each filter on its own states.
     c_filter: [[f64; N_FILTER]; 3],
-    /// Columns of D.
-    d: [[f64; NY]; NU],
+    /// D: `[output block][k]` for the non-zero input columns of the block.
+    d: [[Lane; NU]; OUTPUT_BLOCKS],
+    /// Which input each entry of `d` is, and how many there are.
+    d_columns: [([u8; NU], usize); OUTPUT_BLOCKS],
     /// Largest entry that the block layout drops (zero up to round-off).
     pub dropped_max: f64,
 }
@@ -139,51 +168,75 @@ pub fn discretise_dense(
 
 impl Discrete {
     /// Discretises `sys` over `step_s` and stores it in the step layout.
+    // matrix indices (i, j) address several arrays at once here
+    #[allow(clippy::needless_range_loop)]
     pub fn new(sys: &CoachSystem, key: Key) -> Box<Self> {
         let step_s = f64::from_bits(key.step_bits);
         let (phi, gamma0, gamma1) = discretise_dense(sys, step_s);
+        let zero = [0.0; LANES];
         let mut out = Box::new(Self {
             key,
-            phi_vehicle: [[0.0; NX]; N_VEHICLE],
-            phi_filter: [[[0.0; N_FILTER]; N_FILTER]; 3],
-            gamma0: [[0.0; NX]; NU],
-            gamma1: [[0.0; NX]; NU],
-            c_vehicle: [[0.0; NY]; N_VEHICLE],
+            phi_vehicle: [[zero; N_VEHICLE]; STATE_BLOCKS],
+            phi_filter: [[zero; N_FILTER]; 3],
+            gamma0: [[zero; NU]; STATE_BLOCKS],
+            gamma1: [[zero; NU]; STATE_BLOCKS],
+            c_vehicle: [[zero; N_VEHICLE]; OUTPUT_BLOCKS],
             c_filter: [[0.0; N_FILTER]; 3],
-            d: [[0.0; NY]; NU],
+            c_columns: [([0; N_VEHICLE], 0); OUTPUT_BLOCKS],
+            d: [[zero; NU]; OUTPUT_BLOCKS],
+            d_columns: [([0; NU], 0); OUTPUT_BLOCKS],
             dropped_max: 0.0,
         });
         let filter_of = |i: usize| (i >= N_VEHICLE).then(|| (i - N_VEHICLE) / N_FILTER);
         let mut dropped: f64 = 0.0;
-        for j in 0..NX {
-            for i in 0..NX {
+        for i in 0..NX {
+            let (block, lane) = (padded(i) / LANES, padded(i) % LANES);
+            for j in 0..NX {
                 let v = phi[(i, j)];
                 match (filter_of(i), filter_of(j)) {
-                    (_, None) => out.phi_vehicle[j][i] = v,
+                    (_, None) => out.phi_vehicle[block][j][lane] = v,
                     (Some(fi), Some(fj)) if fi == fj => {
-                        out.phi_filter[fi][(j - N_VEHICLE) % N_FILTER][(i - N_VEHICLE) % N_FILTER] =
-                            v
+                        out.phi_filter[fi][(j - N_VEHICLE) % N_FILTER][lane] = v
                     }
                     _ => dropped = dropped.max(v.abs()),
                 }
             }
-        }
-        for j in 0..NU {
-            for i in 0..NX {
-                out.gamma0[j][i] = gamma0[(i, j)];
-                out.gamma1[j][i] = gamma1[(i, j)];
-            }
-            for y in 0..NY {
-                out.d[j][y] = sys.d[(y, j)];
+            for j in 0..NU {
+                out.gamma0[block][j][lane] = gamma0[(i, j)];
+                out.gamma1[block][j][lane] = gamma1[(i, j)];
             }
         }
-        for j in 0..NX {
-            for y in 0..NY {
+        let mut c_dense = [[zero; N_VEHICLE]; OUTPUT_BLOCKS];
+        let mut d_dense = [[zero; NU]; OUTPUT_BLOCKS];
+        for y in 0..NY {
+            let (block, lane) = (y / LANES, y % LANES);
+            for j in 0..NU {
+                d_dense[block][j][lane] = sys.d[(y, j)];
+            }
+            for j in 0..NX {
                 let v = sys.c[(y, j)];
                 match filter_of(j) {
-                    None => out.c_vehicle[j][y] = v,
+                    None => c_dense[block][j][lane] = v,
                     Some(f) if y == 3 + f => out.c_filter[f][(j - N_VEHICLE) % N_FILTER] = v,
                     Some(_) => dropped = dropped.max(v.abs()),
+                }
+            }
+        }
+        for b in 0..OUTPUT_BLOCKS {
+            for (j, col) in c_dense[b].iter().enumerate() {
+                if col.iter().any(|v| *v != 0.0) {
+                    let (idx, n) = &mut out.c_columns[b];
+                    out.c_vehicle[b][*n] = *col;
+                    idx[*n] = j as u8;
+                    *n += 1;
+                }
+            }
+            for (j, col) in d_dense[b].iter().enumerate() {
+                if col.iter().any(|v| *v != 0.0) {
+                    let (idx, n) = &mut out.d_columns[b];
+                    out.d[b][*n] = *col;
+                    idx[*n] = j as u8;
+                    *n += 1;
                 }
             }
         }
@@ -194,61 +247,80 @@ impl Discrete {
     /// x <- Phi x + Gamma0 u (+ Gamma1 du when `du` is given).
     #[inline]
     pub fn step(&self, x: &mut [f64; NX], u: &[f64; NU], du: Option<&[f64; NU]>) {
-        let mut next = [0.0; NX];
-        for (col, &xj) in self.phi_vehicle.iter().zip(x[..N_VEHICLE].iter()) {
-            for (n, c) in next.iter_mut().zip(col.iter()) {
-                *n += c * xj;
+        let mut xp = [0.0; NXP];
+        xp[..N_VEHICLE].copy_from_slice(&x[..N_VEHICLE]);
+        xp[FILTER_ROW..].copy_from_slice(&x[N_VEHICLE..]);
+        // inputs that are exactly zero (typically the active forces) cost nothing
+        let (mut active, mut n_active) = ([0usize; NU], 0);
+        for (j, uj) in u.iter().enumerate() {
+            if *uj != 0.0 {
+                active[n_active] = j;
+                n_active += 1;
             }
         }
-        for (k, block) in self.phi_filter.iter().enumerate() {
-            let z0 = N_VEHICLE + k * N_FILTER;
-            let mut z = [0.0; N_FILTER];
-            for (col, &xj) in block.iter().zip(x[z0..z0 + N_FILTER].iter()) {
-                for (n, c) in z.iter_mut().zip(col.iter()) {
-                    *n += c * xj;
+        let mut next = [0.0; NXP];
+        for (b, out) in next.chunks_exact_mut(LANES).enumerate() {
+            let mut acc = [0.0; LANES];
+            for (col, &xj) in self.phi_vehicle[b].iter().zip(xp[..N_VEHICLE].iter()) {
+                axpy(&mut acc, col, xj);
+            }
+            if b >= FILTER_ROW / LANES {
+                let k = b - FILTER_ROW / LANES;
+                let z = &xp[FILTER_ROW + k * N_FILTER..FILTER_ROW + (k + 1) * N_FILTER];
+                for (col, &zj) in self.phi_filter[k].iter().zip(z.iter()) {
+                    axpy(&mut acc, col, zj);
                 }
             }
-            for (n, zi) in next[z0..z0 + N_FILTER].iter_mut().zip(z.iter()) {
-                *n += zi;
+            for &j in &active[..n_active] {
+                axpy(&mut acc, &self.gamma0[b][j], u[j]);
             }
-        }
-        for (col, &uj) in self.gamma0.iter().zip(u.iter()) {
-            for (n, c) in next.iter_mut().zip(col.iter()) {
-                *n += c * uj;
-            }
-        }
-        if let Some(du) = du {
-            for (col, &dj) in self.gamma1.iter().zip(du.iter()) {
-                for (n, c) in next.iter_mut().zip(col.iter()) {
-                    *n += c * dj;
+            if let Some(du) = du {
+                for (col, &dj) in self.gamma1[b].iter().zip(du.iter()) {
+                    axpy(&mut acc, col, dj);
                 }
             }
+            out.copy_from_slice(&acc);
         }
-        *x = next;
+        x[..N_VEHICLE].copy_from_slice(&next[..N_VEHICLE]);
+        x[N_VEHICLE..].copy_from_slice(&next[FILTER_ROW..]);
     }
 
     /// y = C x + D u.
     #[inline]
     pub fn outputs(&self, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
-        *y = [0.0; NY];
-        for (col, &xj) in self.c_vehicle.iter().zip(x[..N_VEHICLE].iter()) {
-            for (o, c) in y.iter_mut().zip(col.iter()) {
-                *o += c * xj;
+        let mut all = [0.0; OUTPUT_BLOCKS * LANES];
+        for (b, out) in all.chunks_exact_mut(LANES).enumerate() {
+            let mut acc = [0.0; LANES];
+            let (idx, n) = &self.c_columns[b];
+            for (col, j) in self.c_vehicle[b][..*n].iter().zip(idx.iter()) {
+                axpy(&mut acc, col, x[*j as usize]);
             }
+            let (idx, n) = &self.d_columns[b];
+            for (col, j) in self.d[b][..*n].iter().zip(idx.iter()) {
+                let uj = u[*j as usize];
+                if uj != 0.0 {
+                    axpy(&mut acc, col, uj);
+                }
+            }
+            out.copy_from_slice(&acc);
         }
         for (k, row) in self.c_filter.iter().enumerate() {
             let z0 = N_VEHICLE + k * N_FILTER;
-            y[3 + k] += row
+            all[3 + k] += row
                 .iter()
                 .zip(x[z0..z0 + N_FILTER].iter())
                 .map(|(c, z)| c * z)
                 .sum::<f64>();
         }
-        for (col, &uj) in self.d.iter().zip(u.iter()) {
-            for (o, c) in y.iter_mut().zip(col.iter()) {
-                *o += c * uj;
-            }
-        }
+        y.copy_from_slice(&all[..NY]);
+    }
+}
+
+/// acc += col * s, eight lanes (the compiler keeps `acc` in vector registers).
+#[inline(always)]
+fn axpy(acc: &mut Lane, col: &Lane, s: f64) {
+    for (a, c) in acc.iter_mut().zip(col.iter()) {
+        *a += c * s;
     }
 }
 

@@ -198,7 +198,9 @@ unsafe fn with_component(
     let Some(comp) = (unsafe { component(c) }) else {
         return ERROR;
     };
-    comp.log(OK, LOG_CALLS, &f.c_name());
+    if comp.categories[LOG_CALLS] {
+        comp.log(OK, LOG_CALLS, &f.c_name());
+    }
     if !f.allowed_in(comp.machine) {
         let msg = format!("{} is not allowed in state {:?}", f.c_name(), comp.machine);
         comp.log(ERROR, LOG_ERROR, &msg);
