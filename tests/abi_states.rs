@@ -1,0 +1,460 @@
+//! The C ABI loaded with libloading from the packaged FMU: every function in every
+//! reachable state of the state machine against the one legality table
+//! (`railride::fmi2::machine::LEGAL`), saved-state corruption through the ABI, and many
+//! instances stepping on many threads.
+//!
+//! The logger: stable Rust cannot define a variadic function, so the test logger takes
+//! the five fixed arguments plus one more. On x86-64 System V the first variadic
+//! argument (a pointer) is passed in the sixth integer register, exactly where a sixth
+//! fixed argument goes, and the FMU always calls the logger as (..., "%s", text).
+#![cfg(all(target_arch = "x86_64", target_os = "linux"))]
+
+mod common;
+
+use common::*;
+use railride::fmi2::machine::{Function, State};
+use railride::fmi2::variables::{Binding, guid, table};
+use railride::sim::Output;
+use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::sync::Mutex;
+
+type C = *mut c_void;
+type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
+type SixArgs = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+#[repr(C)]
+struct Callbacks {
+    logger: Option<Logger>,
+    allocate: *mut c_void,
+    free: *mut c_void,
+    step_finished: *mut c_void,
+    env: *mut c_void,
+}
+
+/// (status, category, message) of every log call of one instance.
+type Log = Mutex<Vec<(c_int, String, String)>>;
+
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    format: *const c_char,
+    text: *const c_char,
+) {
+    // SAFETY: env is the Log of the instance; the strings are the FMU's C strings.
+    unsafe {
+        let log = &*(env as *const Log);
+        assert_eq!(
+            CStr::from_ptr(format).to_bytes(),
+            b"%s",
+            "the format is always %s"
+        );
+        let cat = CStr::from_ptr(category).to_string_lossy().into_owned();
+        let msg = CStr::from_ptr(text).to_string_lossy().into_owned();
+        log.lock().unwrap().push((status, cat, msg));
+    }
+}
+
+macro_rules! api {
+    ($($field:ident : $name:literal : fn($($arg:ty),*) -> $ret:ty;)*) => {
+        struct Api {
+            _lib: libloading::Library,
+            $($field: unsafe extern "C" fn($($arg),*) -> $ret,)*
+        }
+        fn load(path: &std::path::Path) -> Api {
+            // SAFETY: railride's library; the types are the FMI 2.0 signatures.
+            unsafe {
+                let lib = libloading::Library::new(path).unwrap();
+                Api { $($field: *lib.get($name).unwrap(),)* _lib: lib }
+            }
+        }
+    };
+}
+
+api! {
+    instantiate: b"fmi2Instantiate": fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> C;
+    free_instance: b"fmi2FreeInstance": fn(C) -> ();
+    set_debug_logging: b"fmi2SetDebugLogging": fn(C, c_int, usize, *const *const c_char) -> c_int;
+    setup_experiment: b"fmi2SetupExperiment": fn(C, c_int, f64, f64, c_int, f64) -> c_int;
+    enter: b"fmi2EnterInitializationMode": fn(C) -> c_int;
+    exit: b"fmi2ExitInitializationMode": fn(C) -> c_int;
+    terminate: b"fmi2Terminate": fn(C) -> c_int;
+    reset: b"fmi2Reset": fn(C) -> c_int;
+    get_real: b"fmi2GetReal": fn(C, *const c_uint, usize, *mut f64) -> c_int;
+    get_integer: b"fmi2GetInteger": fn(C, *const c_uint, usize, *mut c_int) -> c_int;
+    get_boolean: b"fmi2GetBoolean": fn(C, *const c_uint, usize, *mut c_int) -> c_int;
+    get_string: b"fmi2GetString": fn(C, *const c_uint, usize, *mut *const c_char) -> c_int;
+    set_real: b"fmi2SetReal": fn(C, *const c_uint, usize, *const f64) -> c_int;
+    set_integer: b"fmi2SetInteger": fn(C, *const c_uint, usize, *const c_int) -> c_int;
+    set_boolean: b"fmi2SetBoolean": fn(C, *const c_uint, usize, *const c_int) -> c_int;
+    set_string: b"fmi2SetString": fn(C, *const c_uint, usize, *const *const c_char) -> c_int;
+    get_state: b"fmi2GetFMUstate": fn(C, *mut C) -> c_int;
+    set_state: b"fmi2SetFMUstate": fn(C, C) -> c_int;
+    free_state: b"fmi2FreeFMUstate": fn(C, *mut C) -> c_int;
+    state_size: b"fmi2SerializedFMUstateSize": fn(C, C, *mut usize) -> c_int;
+    serialize: b"fmi2SerializeFMUstate": fn(C, C, *mut c_char, usize) -> c_int;
+    deserialize: b"fmi2DeSerializeFMUstate": fn(C, *const c_char, usize, *mut C) -> c_int;
+    directional: b"fmi2GetDirectionalDerivative": fn(C, *const c_uint, usize, *const c_uint, usize, *const f64, *mut f64) -> c_int;
+    set_input_derivatives: b"fmi2SetRealInputDerivatives": fn(C, *const c_uint, usize, *const c_int, *const f64) -> c_int;
+    get_output_derivatives: b"fmi2GetRealOutputDerivatives": fn(C, *const c_uint, usize, *const c_int, *mut f64) -> c_int;
+    do_step: b"fmi2DoStep": fn(C, f64, f64, c_int) -> c_int;
+    cancel_step: b"fmi2CancelStep": fn(C) -> c_int;
+    get_status: b"fmi2GetStatus": fn(C, c_int, *mut c_int) -> c_int;
+    get_real_status: b"fmi2GetRealStatus": fn(C, c_int, *mut f64) -> c_int;
+    get_integer_status: b"fmi2GetIntegerStatus": fn(C, c_int, *mut c_int) -> c_int;
+    get_boolean_status: b"fmi2GetBooleanStatus": fn(C, c_int, *mut c_int) -> c_int;
+    get_string_status: b"fmi2GetStringStatus": fn(C, c_int, *mut *const c_char) -> c_int;
+}
+
+const ERROR: c_int = 3;
+
+fn vr(b: Binding) -> u32 {
+    table().iter().find(|v| v.binding == b).unwrap().vr
+}
+
+/// An instance with its log; freed on drop unless already freed.
+struct Instance<'a> {
+    api: &'a Api,
+    c: C,
+    log: Box<Log>,
+    _callbacks: Box<Callbacks>,
+    freed: bool,
+}
+
+impl<'a> Instance<'a> {
+    fn new(api: &'a Api) -> Self {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        // SAFETY: see the module comment on the logger.
+        let logger: Logger = unsafe { std::mem::transmute::<SixArgs, Logger>(record) };
+        let callbacks = Box::new(Callbacks {
+            logger: Some(logger),
+            allocate: std::ptr::null_mut(),
+            free: std::ptr::null_mut(),
+            step_finished: std::ptr::null_mut(),
+            env: &*log as *const Log as *mut c_void,
+        });
+        let g = CString::new(guid()).unwrap();
+        // SAFETY: valid strings and callbacks that outlive the instance.
+        let c = unsafe {
+            (api.instantiate)(
+                c"t".as_ptr(),
+                1,
+                g.as_ptr(),
+                c"".as_ptr(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        Self {
+            api,
+            c,
+            log,
+            _callbacks: callbacks,
+            freed: false,
+        }
+    }
+
+    /// A new instance driven into `state`.
+    fn in_state(api: &'a Api, state: State) -> Self {
+        let i = Self::new(api);
+        // SAFETY: the FMI calling sequence on a live instance.
+        unsafe {
+            if state != State::Instantiated {
+                assert_eq!((api.enter)(i.c), 0);
+            }
+            if matches!(
+                state,
+                State::StepComplete | State::Terminated | State::Error
+            ) {
+                assert_eq!((api.exit)(i.c), 0);
+            }
+            if state == State::Terminated {
+                assert_eq!((api.terminate)(i.c), 0);
+            }
+            if state == State::Error {
+                let out = vr(Binding::Output(Output::Coordinate(0)));
+                assert_eq!((api.set_real)(i.c, &out, 1, &1.0), ERROR);
+            }
+        }
+        i.log.lock().unwrap().clear();
+        i
+    }
+
+    fn messages(&self) -> Vec<String> {
+        self.log
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|(_, _, m)| m.clone())
+            .collect()
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        if !self.freed {
+            // SAFETY: a live instance, freed once.
+            unsafe { (self.api.free_instance)(self.c) };
+        }
+    }
+}
+
+/// Calls `f` on `i` with harmless arguments; `state` is a valid saved state.
+fn call(i: &mut Instance, f: Function, state: C) -> c_int {
+    let a = i.api;
+    let c = i.c;
+    let zeta = vr(Binding::Zeta);
+    let eta = vr(Binding::Linear(0));
+    let acc = vr(Binding::Output(Output::CarbodyAcceleration(
+        railride::Point::C,
+    )));
+    let (mut r, mut n, mut s, mut p) = (
+        0.0f64,
+        0 as c_int,
+        std::ptr::null::<c_char>(),
+        std::ptr::null_mut::<c_void>(),
+    );
+    let mut size = 0usize;
+    let mut buf = vec![0 as c_char; 4096];
+    let null_vr = std::ptr::null::<c_uint>();
+    // SAFETY: every pointer is valid for the lengths given.
+    unsafe {
+        match f {
+            Function::SetDebugLogging => (a.set_debug_logging)(c, 1, 0, std::ptr::null()),
+            Function::FreeInstance => {
+                let before = i.messages().len();
+                (a.free_instance)(c);
+                // freed unless the call was refused with a log line
+                i.freed = i.log.lock().unwrap().len() == before;
+                if i.freed { 0 } else { ERROR }
+            }
+            Function::SetupExperiment => (a.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            Function::EnterInitializationMode => (a.enter)(c),
+            Function::ExitInitializationMode => (a.exit)(c),
+            Function::Terminate => (a.terminate)(c),
+            Function::Reset => (a.reset)(c),
+            Function::GetReal => (a.get_real)(c, &zeta, 1, &mut r),
+            Function::GetInteger => (a.get_integer)(c, null_vr, 0, &mut n),
+            Function::GetBoolean => (a.get_boolean)(c, null_vr, 0, &mut n),
+            Function::GetString => (a.get_string)(c, null_vr, 0, &mut s),
+            Function::SetReal => (a.set_real)(c, &eta, 1, &0.0),
+            Function::SetInteger => (a.set_integer)(c, null_vr, 0, &n),
+            Function::SetBoolean => (a.set_boolean)(c, null_vr, 0, &n),
+            Function::SetString => (a.set_string)(c, null_vr, 0, &s),
+            Function::GetFMUstate => {
+                let st = (a.get_state)(c, &mut p);
+                if !p.is_null() {
+                    assert_eq!((a.free_state)(c, &mut p), 0);
+                }
+                st
+            }
+            Function::SetFMUstate => (a.set_state)(c, state),
+            Function::FreeFMUstate => (a.free_state)(c, &mut p),
+            Function::SerializedFMUstateSize => (a.state_size)(c, state, &mut size),
+            Function::SerializeFMUstate => (a.serialize)(c, state, buf.as_mut_ptr(), buf.len()),
+            Function::DeSerializeFMUstate => {
+                let helper = Instance::in_state(a, State::StepComplete);
+                let mut n_bytes = 0;
+                (a.state_size)(helper.c, state, &mut n_bytes);
+                (a.serialize)(helper.c, state, buf.as_mut_ptr(), buf.len());
+                let st = (a.deserialize)(c, buf.as_ptr(), n_bytes, &mut p);
+                if !p.is_null() {
+                    assert_eq!((a.free_state)(helper.c, &mut p), 0);
+                }
+                st
+            }
+            Function::GetDirectionalDerivative => {
+                (a.directional)(c, &acc, 1, &eta, 1, &1.0, &mut r)
+            }
+            Function::SetRealInputDerivatives => (a.set_input_derivatives)(c, &eta, 1, &1, &0.0),
+            Function::GetRealOutputDerivatives => {
+                (a.get_output_derivatives)(c, &acc, 1, &1, &mut r)
+            }
+            Function::DoStep => (a.do_step)(c, 0.0, 1e-3, 1),
+            Function::CancelStep => (a.cancel_step)(c),
+            Function::GetStatus => (a.get_status)(c, 0, &mut n),
+            Function::GetRealStatus => (a.get_real_status)(c, 2, &mut r),
+            Function::GetIntegerStatus => (a.get_integer_status)(c, 0, &mut n),
+            Function::GetBooleanStatus => (a.get_boolean_status)(c, 3, &mut n),
+            Function::GetStringStatus => (a.get_string_status)(c, 1, &mut s),
+        }
+    }
+}
+
+fn library() -> (Api, std::path::PathBuf) {
+    let dir = scratch("abi-states");
+    let lib = extract("binaries/linux64/railride.so", &dir);
+    (load(&lib), dir)
+}
+
+#[test]
+fn every_function_in_every_reachable_state_follows_the_legality_table() {
+    let (api, dir) = library();
+    let reachable = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::Terminated,
+        State::Error,
+    ];
+    let saver = Instance::in_state(&api, State::StepComplete);
+    let mut saved: C = std::ptr::null_mut();
+    // SAFETY: a live instance and a valid slot.
+    assert_eq!(unsafe { (api.get_state)(saver.c, &mut saved) }, 0);
+    let mut cases = 0;
+    for state in reachable {
+        for f in Function::all() {
+            let mut i = Instance::in_state(&api, state);
+            let status = call(&mut i, f, saved);
+            let refused = i
+                .messages()
+                .iter()
+                .any(|m| m == &format!("{} is not allowed in state {state:?}", f.c_name()));
+            if f.allowed_in(state) {
+                assert!(!refused, "{f:?} refused in {state:?}");
+            } else {
+                assert!(
+                    refused && status == ERROR,
+                    "{f:?} in {state:?}: status {status}, log {:?}",
+                    i.messages()
+                );
+            }
+            cases += 1;
+        }
+    }
+    assert_eq!(cases, 5 * 31);
+    // SAFETY: the state is live and freed once.
+    assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, 0);
+    drop(saver);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn corrupt_serialized_states_are_rejected_and_change_nothing() {
+    let (api, dir) = library();
+    let a = Instance::in_state(&api, State::StepComplete);
+    let outputs: Vec<u32> = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .map(|v| v.vr)
+        .collect();
+    let eta = vr(Binding::Linear(0));
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        for k in 0..100 {
+            assert_eq!((api.set_real)(a.c, &eta, 1, &(1e-3 * k as f64).sin()), 0);
+            assert_eq!((api.do_step)(a.c, k as f64 * 1e-3, 1e-3, 1), 0);
+        }
+        let mut state: C = std::ptr::null_mut();
+        assert_eq!((api.get_state)(a.c, &mut state), 0);
+        let mut size = 0;
+        assert_eq!((api.state_size)(a.c, state, &mut size), 0);
+        let mut bytes = vec![0 as c_char; size];
+        assert_eq!((api.serialize)(a.c, state, bytes.as_mut_ptr(), size), 0);
+        let mut before = vec![0.0; outputs.len()];
+        assert_eq!(
+            (api.get_real)(a.c, outputs.as_ptr(), outputs.len(), before.as_mut_ptr()),
+            0
+        );
+        for pos in 0..size {
+            let mut bad = bytes.clone();
+            bad[pos] ^= 0x40;
+            let mut p: C = std::ptr::null_mut();
+            assert_eq!(
+                (api.deserialize)(a.c, bad.as_ptr(), size, &mut p),
+                ERROR,
+                "byte {pos}"
+            );
+            assert!(p.is_null());
+        }
+        for len in [0, 1, size / 2, size - 1] {
+            let mut p: C = std::ptr::null_mut();
+            assert_eq!((api.deserialize)(a.c, bytes.as_ptr(), len, &mut p), ERROR);
+        }
+        let mut after = vec![0.0; outputs.len()];
+        assert_eq!(
+            (api.get_real)(a.c, outputs.as_ptr(), outputs.len(), after.as_mut_ptr()),
+            0
+        );
+        assert_eq!(before, after, "a rejected state changed the instance");
+        // back from the error state with the saved state, and it steps on
+        assert_eq!((api.set_state)(a.c, state), 0);
+        assert_eq!((api.do_step)(a.c, 0.1, 1e-3, 1), 0);
+        assert_eq!((api.free_state)(a.c, &mut state), 0);
+    }
+    drop(a);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn many_instances_on_many_threads_equal_running_them_one_after_another() {
+    let (api, dir) = library();
+    let outputs: Vec<u32> = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .map(|v| v.vr)
+        .collect();
+    let eta: Vec<u32> = (0..4).map(|j| vr(Binding::Linear(j))).collect();
+    let run = |seed: usize| -> Vec<f64> {
+        let i = Instance::in_state(&api, State::StepComplete);
+        let mut y = vec![0.0; outputs.len()];
+        let mut all = Vec::new();
+        // SAFETY: valid pointers and lengths throughout.
+        unsafe {
+            for k in 0..1000 {
+                let t = k as f64 * 1e-3;
+                let e: Vec<f64> = (0..4)
+                    .map(|j| 1e-3 * ((seed + 1) as f64 * t + j as f64).sin())
+                    .collect();
+                assert_eq!((api.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), 0);
+                assert_eq!((api.do_step)(i.c, t, 1e-3, 1), 0);
+                assert_eq!(
+                    (api.get_real)(i.c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
+                    0
+                );
+                all.extend_from_slice(&y);
+            }
+        }
+        all
+    };
+    let n = 32;
+    let sequential: Vec<Vec<f64>> = (0..n).map(run).collect();
+    let parallel: Vec<Vec<f64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..8)
+            .map(|t| {
+                let run = &run;
+                s.spawn(move || {
+                    (t..n)
+                        .step_by(8)
+                        .map(|seed| (seed, run(seed)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        let mut out = vec![Vec::new(); n];
+        for h in handles {
+            for (seed, r) in h.join().unwrap() {
+                out[seed] = r;
+            }
+        }
+        out
+    });
+    for (a, b) in sequential.iter().zip(&parallel) {
+        assert!(
+            a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()),
+            "results differ"
+        );
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
