@@ -45,9 +45,9 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c,
 fmi2Component fmi2Instantiate(fmi2String instance_name,
                               fmi2Type fmu_type,
                               fmi2String fmu_guid,
-                              fmi2String _fmu_resource_location,
+                              fmi2String fmu_resource_location,
                               const fmi2CallbackFunctions *functions,
-                              fmi2Boolean _visible,
+                              fmi2Boolean visible,
                               fmi2Boolean logging_on);
 
 /**
@@ -120,7 +120,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t nvr
 fmi2Status fmi2GetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
-                          fmi2Integer *_value);
+                          fmi2Integer *value);
 
 /**
  * No Boolean variables: only nvr = 0 succeeds.
@@ -131,7 +131,7 @@ fmi2Status fmi2GetInteger(fmi2Component c,
 fmi2Status fmi2GetBoolean(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
-                          fmi2Boolean *_value);
+                          fmi2Boolean *value);
 
 /**
  * No String variables: only nvr = 0 succeeds.
@@ -142,7 +142,7 @@ fmi2Status fmi2GetBoolean(fmi2Component c,
 fmi2Status fmi2GetString(fmi2Component c,
                          const fmi2ValueReference *vr,
                          size_t nvr,
-                         fmi2String *_value);
+                         fmi2String *value);
 
 /**
  * Sets Real parameters and inputs; all values are checked before any is stored.
@@ -164,7 +164,7 @@ fmi2Status fmi2SetReal(fmi2Component c,
 fmi2Status fmi2SetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
-                          const fmi2Integer *_value);
+                          const fmi2Integer *value);
 
 /**
  * No Boolean variables: only nvr = 0 succeeds.
@@ -175,7 +175,7 @@ fmi2Status fmi2SetInteger(fmi2Component c,
 fmi2Status fmi2SetBoolean(fmi2Component c,
                           const fmi2ValueReference *vr,
                           size_t nvr,
-                          const fmi2Boolean *_value);
+                          const fmi2Boolean *value);
 
 /**
  * No String variables: only nvr = 0 succeeds.
@@ -186,7 +186,7 @@ fmi2Status fmi2SetBoolean(fmi2Component c,
 fmi2Status fmi2SetString(fmi2Component c,
                          const fmi2ValueReference *vr,
                          size_t nvr,
-                         const fmi2String *_value);
+                         const fmi2String *value);
 
 /**
  * Exact partial derivatives of outputs (unknowns) with respect to inputs (knowns).
@@ -238,7 +238,7 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
 fmi2Status fmi2DoStep(fmi2Component c,
                       fmi2Real current_communication_point,
                       fmi2Real communication_step_size,
-                      fmi2Boolean _no_set_fmu_state_prior_to_current_point);
+                      fmi2Boolean no_set_fmu_state_prior_to_current_point);
 
 /**
  * Steps are synchronous, so there is never a step to cancel: legal only in
@@ -271,7 +271,7 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, fmi2StatusKind s, fmi2Real *value)
  * # Safety
  * `c` must be NULL or a live instance.
  */
-fmi2Status fmi2GetIntegerStatus(fmi2Component c, fmi2StatusKind s, fmi2Integer *_value);
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, fmi2StatusKind s, fmi2Integer *value);
 
 /**
  * fmi2Terminated: whether the slave wants to end the simulation (never).

@@ -59,6 +59,12 @@ unsafe extern "C" fn record(
             "the format is always %s"
         );
         let cat = CStr::from_ptr(category).to_string_lossy().into_owned();
+        assert!(
+            railride::fmi2::variables::LOG_CATEGORIES
+                .iter()
+                .any(|(n, _)| *n == cat),
+            "category {cat} is not declared in the model description"
+        );
         let msg = CStr::from_ptr(text).to_string_lossy().into_owned();
         log.lock().unwrap().push((status, cat, msg));
     }
@@ -456,5 +462,51 @@ fn many_instances_on_many_threads_equal_running_them_one_after_another() {
             "results differ"
         );
     }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn debug_logging_switches_the_declared_categories() {
+    let (api, dir) = library();
+    let i = Instance::in_state(&api, State::StepComplete);
+    let zeta = vr(Binding::Zeta);
+    let mut r = 0.0;
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        assert_eq!((api.get_real)(i.c, &zeta, 1, &mut r), 0);
+        assert!(
+            i.log.lock().unwrap().is_empty(),
+            "loggingOn = false logs no calls"
+        );
+        let calls = [c"logCalls".as_ptr()];
+        assert_eq!((api.set_debug_logging)(i.c, 1, 1, calls.as_ptr()), 0);
+        assert_eq!((api.get_real)(i.c, &zeta, 1, &mut r), 0);
+        let log = i.log.lock().unwrap().clone();
+        assert_eq!(
+            log.last().unwrap(),
+            &(0, "logCalls".to_string(), "fmi2GetReal".to_string())
+        );
+        assert_eq!((api.set_debug_logging)(i.c, 0, 0, std::ptr::null()), 0);
+        i.log.lock().unwrap().clear();
+        // every category off: even the rejection below is silent
+        let out = vr(Binding::Output(Output::Coordinate(0)));
+        assert_eq!((api.set_real)(i.c, &out, 1, &1.0), ERROR);
+        assert!(i.log.lock().unwrap().is_empty());
+        // an unknown category is an error that names the declared ones
+        let errors = [c"logStatusError".as_ptr()];
+        assert_eq!((api.set_debug_logging)(i.c, 1, 1, errors.as_ptr()), 0);
+        let bogus = [c"logEverything".as_ptr()];
+        assert_eq!((api.set_debug_logging)(i.c, 1, 1, bogus.as_ptr()), ERROR);
+        let log = i.log.lock().unwrap().clone();
+        let (status, cat, msg) = log.last().unwrap();
+        assert_eq!((*status, cat.as_str()), (ERROR, "logStatusError"));
+        assert!(
+            msg.contains("logEverything") && msg.contains("logCalls"),
+            "{msg}"
+        );
+        // NULL array with a length
+        assert_eq!((api.set_debug_logging)(i.c, 1, 2, std::ptr::null()), ERROR);
+    }
+    drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -4,7 +4,8 @@
 //!   through one guard that catches panics, checks pointers, lengths and the state
 //!   machine, and turns errors into a status plus a log line.
 //! - [`machine`]: the generic state machine, its legality table as data.
-//! - [`variables`]: the model-specific variable table (the single source of truth).
+//! - [`variables`]: the model-specific variable table (the single source of truth), with
+//!   its names, units and descriptions in [`names`].
 //! - [`model`]: the model side of an instance (safe).
 //! - [`snapshot`]: the byte format of saved FMU states.
 //!
@@ -16,6 +17,7 @@
 pub mod abi;
 pub mod machine;
 pub mod model;
+pub mod names;
 pub mod snapshot;
 pub mod variables;
 

@@ -76,11 +76,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
-    _fmu_resource_location: fmi2String,
+    fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
-    _visible: fmi2Boolean,
+    visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    // not used by this FMU: fmu_resource_location, visible
+    let _ = (fmu_resource_location, visible);
     guarded(|| {
         if functions.is_null() {
             return std::ptr::null_mut();
@@ -293,8 +295,10 @@ pub unsafe extern "C" fn fmi2GetInteger(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2Integer,
+    value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::GetInteger, |_| {
@@ -312,8 +316,10 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2Boolean,
+    value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::GetBoolean, |_| {
@@ -331,8 +337,10 @@ pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::GetString, |_| {
@@ -372,8 +380,10 @@ pub unsafe extern "C" fn fmi2SetInteger(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2Integer,
+    value: *const fmi2Integer,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::SetInteger, |_| {
@@ -391,8 +401,10 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2Boolean,
+    value: *const fmi2Boolean,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::SetBoolean, |_| {
@@ -410,8 +422,10 @@ pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2String,
+    value: *const fmi2String,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::SetString, |_| {

@@ -61,8 +61,10 @@ pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     current_communication_point: fmi2Real,
     communication_step_size: fmi2Real,
-    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
+    // not used by this FMU: no_set_fmu_state_prior_to_current_point
+    let _ = no_set_fmu_state_prior_to_current_point;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::DoStep, |comp| {
@@ -142,8 +144,10 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: fmi2Component,
     s: fmi2StatusKind,
-    _value: *mut fmi2Integer,
+    value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // not used by this FMU: value
+    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::GetIntegerStatus, |_| {
