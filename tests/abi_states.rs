@@ -2,219 +2,16 @@
 //! reachable state of the state machine against the one legality table
 //! (`railride::fmi2::machine::LEGAL`), saved-state corruption through the ABI, and many
 //! instances stepping on many threads.
-//!
-//! The logger: stable Rust cannot define a variadic function, so the test logger takes
-//! the five fixed arguments plus one more. On x86-64 System V the first variadic
-//! argument (a pointer) is passed in the sixth integer register, exactly where a sixth
-//! fixed argument goes, and the FMU always calls the logger as (..., "%s", text).
+//! The loader and the logging test host are in `tests/common/abi.rs`.
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
 mod common;
 
-use common::*;
+use common::abi::*;
 use railride::fmi2::machine::{Function, State};
-use railride::fmi2::variables::{Binding, guid, table};
+use railride::fmi2::variables::{Binding, table};
 use railride::sim::Output;
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
-use std::sync::Mutex;
-
-type C = *mut c_void;
-type Logger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
-type SixArgs = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    c_int,
-    *const c_char,
-    *const c_char,
-    *const c_char,
-);
-
-#[repr(C)]
-struct Callbacks {
-    logger: Option<Logger>,
-    allocate: *mut c_void,
-    free: *mut c_void,
-    step_finished: *mut c_void,
-    env: *mut c_void,
-}
-
-/// (status, category, message) of every log call of one instance.
-type Log = Mutex<Vec<(c_int, String, String)>>;
-
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    format: *const c_char,
-    text: *const c_char,
-) {
-    // SAFETY: env is the Log of the instance; the strings are the FMU's C strings.
-    unsafe {
-        let log = &*(env as *const Log);
-        assert_eq!(
-            CStr::from_ptr(format).to_bytes(),
-            b"%s",
-            "the format is always %s"
-        );
-        let cat = CStr::from_ptr(category).to_string_lossy().into_owned();
-        assert!(
-            railride::fmi2::variables::LOG_CATEGORIES
-                .iter()
-                .any(|(n, _)| *n == cat),
-            "category {cat} is not declared in the model description"
-        );
-        let msg = CStr::from_ptr(text).to_string_lossy().into_owned();
-        log.lock().unwrap().push((status, cat, msg));
-    }
-}
-
-macro_rules! api {
-    ($($field:ident : $name:literal : fn($($arg:ty),*) -> $ret:ty;)*) => {
-        struct Api {
-            _lib: libloading::Library,
-            $($field: unsafe extern "C" fn($($arg),*) -> $ret,)*
-        }
-        fn load(path: &std::path::Path) -> Api {
-            // SAFETY: railride's library; the types are the FMI 2.0 signatures.
-            unsafe {
-                let lib = libloading::Library::new(path).unwrap();
-                Api { $($field: *lib.get($name).unwrap(),)* _lib: lib }
-            }
-        }
-    };
-}
-
-api! {
-    instantiate: b"fmi2Instantiate": fn(*const c_char, c_int, *const c_char, *const c_char, *const Callbacks, c_int, c_int) -> C;
-    free_instance: b"fmi2FreeInstance": fn(C) -> ();
-    set_debug_logging: b"fmi2SetDebugLogging": fn(C, c_int, usize, *const *const c_char) -> c_int;
-    setup_experiment: b"fmi2SetupExperiment": fn(C, c_int, f64, f64, c_int, f64) -> c_int;
-    enter: b"fmi2EnterInitializationMode": fn(C) -> c_int;
-    exit: b"fmi2ExitInitializationMode": fn(C) -> c_int;
-    terminate: b"fmi2Terminate": fn(C) -> c_int;
-    reset: b"fmi2Reset": fn(C) -> c_int;
-    get_real: b"fmi2GetReal": fn(C, *const c_uint, usize, *mut f64) -> c_int;
-    get_integer: b"fmi2GetInteger": fn(C, *const c_uint, usize, *mut c_int) -> c_int;
-    get_boolean: b"fmi2GetBoolean": fn(C, *const c_uint, usize, *mut c_int) -> c_int;
-    get_string: b"fmi2GetString": fn(C, *const c_uint, usize, *mut *const c_char) -> c_int;
-    set_real: b"fmi2SetReal": fn(C, *const c_uint, usize, *const f64) -> c_int;
-    set_integer: b"fmi2SetInteger": fn(C, *const c_uint, usize, *const c_int) -> c_int;
-    set_boolean: b"fmi2SetBoolean": fn(C, *const c_uint, usize, *const c_int) -> c_int;
-    set_string: b"fmi2SetString": fn(C, *const c_uint, usize, *const *const c_char) -> c_int;
-    get_state: b"fmi2GetFMUstate": fn(C, *mut C) -> c_int;
-    set_state: b"fmi2SetFMUstate": fn(C, C) -> c_int;
-    free_state: b"fmi2FreeFMUstate": fn(C, *mut C) -> c_int;
-    state_size: b"fmi2SerializedFMUstateSize": fn(C, C, *mut usize) -> c_int;
-    serialize: b"fmi2SerializeFMUstate": fn(C, C, *mut c_char, usize) -> c_int;
-    deserialize: b"fmi2DeSerializeFMUstate": fn(C, *const c_char, usize, *mut C) -> c_int;
-    directional: b"fmi2GetDirectionalDerivative": fn(C, *const c_uint, usize, *const c_uint, usize, *const f64, *mut f64) -> c_int;
-    set_input_derivatives: b"fmi2SetRealInputDerivatives": fn(C, *const c_uint, usize, *const c_int, *const f64) -> c_int;
-    get_output_derivatives: b"fmi2GetRealOutputDerivatives": fn(C, *const c_uint, usize, *const c_int, *mut f64) -> c_int;
-    do_step: b"fmi2DoStep": fn(C, f64, f64, c_int) -> c_int;
-    cancel_step: b"fmi2CancelStep": fn(C) -> c_int;
-    get_status: b"fmi2GetStatus": fn(C, c_int, *mut c_int) -> c_int;
-    get_real_status: b"fmi2GetRealStatus": fn(C, c_int, *mut f64) -> c_int;
-    get_integer_status: b"fmi2GetIntegerStatus": fn(C, c_int, *mut c_int) -> c_int;
-    get_boolean_status: b"fmi2GetBooleanStatus": fn(C, c_int, *mut c_int) -> c_int;
-    get_string_status: b"fmi2GetStringStatus": fn(C, c_int, *mut *const c_char) -> c_int;
-}
-
-const ERROR: c_int = 3;
-
-fn vr(b: Binding) -> u32 {
-    table().iter().find(|v| v.binding == b).unwrap().vr
-}
-
-/// An instance with its log; freed on drop unless already freed.
-struct Instance<'a> {
-    api: &'a Api,
-    c: C,
-    log: Box<Log>,
-    _callbacks: Box<Callbacks>,
-    freed: bool,
-}
-
-impl<'a> Instance<'a> {
-    fn new(api: &'a Api) -> Self {
-        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        // SAFETY: see the module comment on the logger.
-        let logger: Logger = unsafe { std::mem::transmute::<SixArgs, Logger>(record) };
-        let callbacks = Box::new(Callbacks {
-            logger: Some(logger),
-            allocate: std::ptr::null_mut(),
-            free: std::ptr::null_mut(),
-            step_finished: std::ptr::null_mut(),
-            env: &*log as *const Log as *mut c_void,
-        });
-        let g = CString::new(guid()).unwrap();
-        // SAFETY: valid strings and callbacks that outlive the instance.
-        let c = unsafe {
-            (api.instantiate)(
-                c"t".as_ptr(),
-                1,
-                g.as_ptr(),
-                c"".as_ptr(),
-                &*callbacks,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
-        Self {
-            api,
-            c,
-            log,
-            _callbacks: callbacks,
-            freed: false,
-        }
-    }
-
-    /// A new instance driven into `state`.
-    fn in_state(api: &'a Api, state: State) -> Self {
-        let i = Self::new(api);
-        // SAFETY: the FMI calling sequence on a live instance.
-        unsafe {
-            if state != State::Instantiated {
-                assert_eq!((api.enter)(i.c), 0);
-            }
-            if matches!(
-                state,
-                State::StepComplete | State::Terminated | State::Error
-            ) {
-                assert_eq!((api.exit)(i.c), 0);
-            }
-            if state == State::Terminated {
-                assert_eq!((api.terminate)(i.c), 0);
-            }
-            if state == State::Error {
-                let out = vr(Binding::Output(Output::Coordinate(0)));
-                assert_eq!((api.set_real)(i.c, &out, 1, &1.0), ERROR);
-            }
-        }
-        i.log.lock().unwrap().clear();
-        i
-    }
-
-    fn messages(&self) -> Vec<String> {
-        self.log
-            .lock()
-            .unwrap()
-            .iter()
-            .map(|(_, _, m)| m.clone())
-            .collect()
-    }
-}
-
-impl Drop for Instance<'_> {
-    fn drop(&mut self) {
-        if !self.freed {
-            // SAFETY: a live instance, freed once.
-            unsafe { (self.api.free_instance)(self.c) };
-        }
-    }
-}
+use std::ffi::{c_char, c_int, c_uint, c_void};
 
 /// Calls `f` on `i` with harmless arguments; `state` is a valid saved state.
 fn call(i: &mut Instance, f: Function, state: C) -> c_int {
@@ -296,12 +93,6 @@ fn call(i: &mut Instance, f: Function, state: C) -> c_int {
             Function::GetStringStatus => (a.get_string_status)(c, 1, &mut s),
         }
     }
-}
-
-fn library() -> (Api, std::path::PathBuf) {
-    let dir = scratch("abi-states");
-    let lib = extract("binaries/linux64/railride.so", &dir);
-    (load(&lib), dir)
 }
 
 #[test]

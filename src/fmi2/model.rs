@@ -149,11 +149,34 @@ impl Model {
         Ok(())
     }
 
+    /// The model's error with the parameter named as the FMU variable (the checks of the
+    /// parameters as a whole use the parameter-file keys).
+    fn named(&self, e: Error) -> FmiError {
+        if let Error::OutOfRange {
+            name,
+            value,
+            allowed,
+        } = &e
+            && let Some(var) = self
+                .table
+                .iter()
+                .find(|v| matches!(v.binding, Binding::Vehicle(f) if f == name))
+        {
+            let renamed = Error::OutOfRange {
+                name: format!("{} ({name})", var.name),
+                value: *value,
+                allowed: allowed.clone(),
+            };
+            return FmiError(renamed.to_string());
+        }
+        e.into()
+    }
+
     /// Rebuilds the vehicle if parameters changed, and in initialization mode puts it at
     /// rest under the current inputs.
     fn ensure_current(&mut self, state: State) -> Result<(), FmiError> {
         if self.vehicle_stale {
-            let vehicle = Vehicle::new(&self.params)?;
+            let vehicle = Vehicle::new(&self.params).map_err(|e| self.named(e))?;
             self.sim.set_vehicle(vehicle);
             self.vehicle_stale = false;
             self.settled = false;

@@ -2,6 +2,9 @@
 //! FMU and the host tools. A missing tool or FMU is a failure, never a skip.
 #![allow(dead_code)]
 
+#[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+pub mod abi;
+
 use nalgebra::{Complex, DMatrix, DVector};
 use railride::filters::w_ab;
 use railride::model::matrices::{N_AXLES, N_DOF};
@@ -90,7 +93,34 @@ pub fn fmu_path() -> PathBuf {
         "{} is missing: run `cargo run --release -p fmu-build` first (scripts/test.sh does)",
         fmu.display()
     );
+    let built = std::fs::metadata(&fmu).unwrap().modified().unwrap();
+    if let Some(newer) = newest_source(&root().join("src")).filter(|(t, _)| *t > built) {
+        panic!(
+            "{} is older than {}: run `cargo run --release -p fmu-build` (scripts/test.sh does)",
+            fmu.display(),
+            newer.1.display()
+        );
+    }
     fmu
+}
+
+/// The most recently modified file under `dir`.
+fn newest_source(dir: &Path) -> Option<(std::time::SystemTime, PathBuf)> {
+    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
+    for entry in std::fs::read_dir(dir).ok()?.flatten() {
+        let path = entry.path();
+        let candidate = if path.is_dir() {
+            newest_source(&path)
+        } else {
+            entry.metadata().ok()?.modified().ok().map(|t| (t, path))
+        };
+        if let Some(c) = candidate
+            && newest.as_ref().is_none_or(|n| c.0 > n.0)
+        {
+            newest = Some(c);
+        }
+    }
+    newest
 }
 
 /// A fresh scratch directory for one test (unique per call: tests run in parallel).

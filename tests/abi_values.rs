@@ -1,0 +1,222 @@
+//! Rejected values through the C ABI: each bad call returns fmi2Error with a log line
+//! naming the variable and what is allowed, stores nothing, leaves the instance in the
+//! Error state, and after fmi2SetFMUstate with a state saved before the bad call the
+//! run gives exactly the results of a run that never saw it.
+#![cfg(all(target_arch = "x86_64", target_os = "linux"))]
+
+mod common;
+
+use common::abi::*;
+use railride::fmi2::machine::State;
+use railride::fmi2::variables::{Binding, table};
+use std::ffi::c_void;
+
+fn vr_named(name: &str) -> u32 {
+    table().iter().find(|v| v.name == name).unwrap().vr
+}
+
+fn outputs() -> Vec<u32> {
+    table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// Steps k0..k0+n with a harmonic track; all outputs after every step.
+fn run(i: &Instance, k0: usize, n: usize) -> Vec<u64> {
+    let eta: Vec<u32> = (0..4).map(|j| vr(Binding::Linear(j))).collect();
+    let out = outputs();
+    let mut y = vec![0.0; out.len()];
+    let mut all = Vec::new();
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        for k in k0..k0 + n {
+            let t = k as f64 * 1e-3;
+            let e: Vec<f64> = (0..4).map(|j| 1e-3 * (7.0 * t - j as f64).sin()).collect();
+            assert_eq!((i.api.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), 0);
+            assert_eq!((i.api.do_step)(i.c, t, 1e-3, 1), 0, "step {k}");
+            assert_eq!(
+                (i.api.get_real)(i.c, out.as_ptr(), out.len(), y.as_mut_ptr()),
+                0
+            );
+            all.extend(y.iter().map(|v| v.to_bits()));
+        }
+    }
+    all
+}
+
+fn last_error(i: &Instance) -> String {
+    let log = i.log.lock().unwrap();
+    let (status, cat, msg) = log.last().expect("a log line").clone();
+    assert_eq!((status, cat.as_str()), (ERROR, "logStatusError"));
+    msg
+}
+
+#[test]
+fn rejected_values_are_not_stored_and_a_restore_gives_the_untouched_run() {
+    let (api, dir) = library();
+    let reference = {
+        let i = Instance::in_state(&api, State::StepComplete);
+        run(&i, 0, 400)
+    };
+    let i = Instance::in_state(&api, State::StepComplete);
+    let first = run(&i, 0, 200);
+    let mut saved: *mut c_void = std::ptr::null_mut();
+    // SAFETY: a live instance and slot.
+    assert_eq!(unsafe { (api.get_state)(i.c, &mut saved) }, 0);
+    let nan = f64::NAN;
+    let cases: Vec<(&str, f64, &str)> = vec![
+        (
+            "track.eta_2",
+            nan,
+            "track.eta_2 = NaN is not allowed: it must be finite",
+        ),
+        (
+            "track.eta_3",
+            f64::INFINITY,
+            "track.eta_3 = inf is not allowed",
+        ),
+        (
+            "suspension.force_1",
+            f64::NEG_INFINITY,
+            "suspension.force_1 = -inf",
+        ),
+        (
+            "suspension.damping_factor_1",
+            -0.5,
+            "suspension.damping_factor_1 = -0.5 is not allowed: it must be finite and in [0, 100]",
+        ),
+        (
+            "suspension.damping_factor_2",
+            nan,
+            "suspension.damping_factor_2 = NaN",
+        ),
+        (
+            "suspension.zeta_c",
+            11.0,
+            "suspension.zeta_c = 11 is not allowed",
+        ),
+        (
+            "vehicle.speed",
+            0.0,
+            "vehicle.speed = 0 is not allowed: it must be positive and below 150 m/s",
+        ),
+        (
+            "carbody.mass",
+            40e3,
+            "carbody.mass (value reference 0) is a fixed parameter",
+        ),
+        (
+            "carbody.acc_C",
+            1.0,
+            "carbody.acc_C (value reference 32) is an output and cannot be set",
+        ),
+        ("rates.z_c", 0.0, "is an output"),
+    ];
+    for (name, value, expected) in &cases {
+        let v = vr_named(name);
+        let (mut before, mut after) = (0.0, 0.0);
+        // SAFETY: valid pointers throughout.
+        unsafe {
+            assert_eq!((api.get_real)(i.c, &v, 1, &mut before), 0);
+            assert_eq!((api.set_real)(i.c, &v, 1, value), ERROR, "{name} = {value}");
+            let msg = last_error(&i);
+            assert!(msg.contains(expected), "{name}: {msg}");
+            assert_eq!(
+                (api.get_real)(i.c, &v, 1, &mut after),
+                0,
+                "readable in the Error state"
+            );
+            assert_eq!(
+                before.to_bits(),
+                after.to_bits(),
+                "{name}: the rejected value was stored"
+            );
+            assert_eq!(
+                (api.do_step)(i.c, 0.2, 1e-3, 1),
+                ERROR,
+                "Error state after {name}"
+            );
+            assert_eq!((api.set_state)(i.c, saved), 0);
+        }
+    }
+    // a call with a good and a bad value stores neither
+    let (eta1, eta2) = (vr_named("track.eta_1"), vr_named("track.eta_2"));
+    // SAFETY: valid pointers throughout.
+    unsafe {
+        let mut before = [0.0; 2];
+        (api.get_real)(i.c, [eta1, eta2].as_ptr(), 2, before.as_mut_ptr());
+        assert_eq!(
+            (api.set_real)(i.c, [eta1, eta2].as_ptr(), 2, [5e-3, nan].as_ptr()),
+            ERROR
+        );
+        let mut after = [0.0; 2];
+        (api.get_real)(i.c, [eta1, eta2].as_ptr(), 2, after.as_mut_ptr());
+        assert_eq!(before.map(f64::to_bits), after.map(f64::to_bits));
+        assert_eq!((api.set_state)(i.c, saved), 0);
+        for h in [0.0, -1e-3, nan, f64::INFINITY] {
+            assert_eq!((api.do_step)(i.c, 0.2, h, 1), ERROR, "h = {h}");
+            assert!(
+                last_error(&i).contains("communication step size"),
+                "{}",
+                last_error(&i)
+            );
+            assert_eq!((api.set_state)(i.c, saved), 0);
+        }
+        assert_eq!((api.do_step)(i.c, 0.3, 1e-3, 1), ERROR);
+        assert!(last_error(&i).contains("does not match the FMU's time 0.2"));
+        assert_eq!((api.set_state)(i.c, saved), 0);
+    }
+    let second = run(&i, 200, 200);
+    assert_eq!(
+        [first, second].concat(),
+        reference,
+        "the restored run differs from the untouched one"
+    );
+    // SAFETY: live state, freed once.
+    assert_eq!(unsafe { (api.free_state)(i.c, &mut saved) }, 0);
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn invalid_parameters_are_named_with_their_range() {
+    let (api, dir) = library();
+    // one parameter on its own: refused when set
+    let i = Instance::in_state(&api, State::Instantiated);
+    let mass = vr_named("carbody.mass");
+    // SAFETY: valid pointers throughout.
+    unsafe {
+        assert_eq!((api.set_real)(i.c, &mass, 1, &-1.0), ERROR);
+        let msg = last_error(&i);
+        assert!(
+            msg.contains("carbody.mass = -1 is not allowed: it must be finite and in (0, inf)"),
+            "{msg}"
+        );
+    }
+    drop(i);
+    // the geometry as a whole: checked at fmi2ExitInitializationMode
+    let i = Instance::in_state(&api, State::InitializationMode);
+    let front = vr_named("geometry.front_support");
+    // SAFETY: valid pointers throughout.
+    unsafe {
+        assert_eq!((api.set_real)(i.c, &front, 1, &30.0), 0);
+        assert_eq!((api.exit)(i.c), ERROR);
+        let msg = last_error(&i);
+        assert!(
+            msg.contains("geometry.front_support (front_support_m) = 30 is not allowed")
+                && msg.contains("inside the carbody"),
+            "{msg}"
+        );
+        // fmi2Reset brings back the defaults, and the instance runs
+        assert_eq!((api.reset)(i.c), 0);
+        assert_eq!((api.enter)(i.c), 0);
+        assert_eq!((api.exit)(i.c), 0);
+        let mut v = 0.0;
+        assert_eq!((api.get_real)(i.c, &front, 1, &mut v), 0);
+        assert_eq!(v, 3.5);
+    }
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}
