@@ -220,3 +220,30 @@ fn invalid_parameters_are_named_with_their_range() {
     drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn input_derivatives_ramp_the_input_until_a_new_value_is_set() {
+    let (api, dir) = library();
+    let i = Instance::in_state(&api, State::StepComplete);
+    let eta = vr(Binding::Linear(0));
+    let mut v = 0.0;
+    // SAFETY: valid pointers throughout.
+    unsafe {
+        assert_eq!((api.set_input_derivatives)(i.c, &eta, 1, &1, &2.0), 0);
+        assert_eq!((api.do_step)(i.c, 0.0, 1e-3, 1), 0);
+        assert_eq!((api.get_real)(i.c, &eta, 1, &mut v), 0);
+        assert_eq!(v, 2e-3, "the ramp moved the input");
+        assert_eq!((api.do_step)(i.c, 1e-3, 1e-3, 1), 0);
+        assert_eq!((api.get_real)(i.c, &eta, 1, &mut v), 0);
+        assert_eq!(v, 4e-3, "the rate holds until set again");
+        assert_eq!((api.set_real)(i.c, &eta, 1, &1e-3), 0);
+        assert_eq!((api.do_step)(i.c, 2e-3, 1e-3, 1), 0);
+        assert_eq!((api.get_real)(i.c, &eta, 1, &mut v), 0);
+        assert_eq!(v, 1e-3, "a new value without a derivative is held");
+        // orders other than 1 and derivatives of non-inputs are refused
+        assert_eq!((api.set_input_derivatives)(i.c, &eta, 1, &2, &1.0), ERROR);
+        assert!(last_error(&i).contains("order 2"));
+    }
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}

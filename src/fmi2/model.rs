@@ -140,8 +140,16 @@ impl Model {
                 }
                 Binding::Zeta => self.sim.set_zeta_c(*v)?,
                 Binding::Speed => self.speed_m_per_s = *v,
-                Binding::Linear(j) => self.sim.set_linear_input(j, *v),
-                Binding::DampingFactor(i) => self.sim.set_damping_factor(i, *v)?,
+                // a new value starts a new piece of the input: held until a derivative
+                // is set for it (masters set the value first, then the derivative)
+                Binding::Linear(j) => {
+                    self.sim.set_linear_input(j, *v);
+                    self.sim.set_linear_rate(j, 0.0);
+                }
+                Binding::DampingFactor(i) => {
+                    self.sim.set_damping_factor(i, *v)?;
+                    self.sim.set_damping_factor_rate(i, 0.0);
+                }
                 Binding::Output(_) => unreachable!("outputs rejected above"),
             }
             self.settled = false;
