@@ -247,3 +247,49 @@ fn input_derivatives_ramp_the_input_until_a_new_value_is_set() {
     drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn output_derivatives_match_differences_of_tiny_steps() {
+    let (api, dir) = library();
+    let i = Instance::in_state(&api, State::StepComplete);
+    run(&i, 0, 300);
+    let out = outputs();
+    let n = out.len();
+    let orders = vec![1; n];
+    let (mut d, mut y0, mut y1, mut y2) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let eta: Vec<u32> = (0..4).map(|j| vr(Binding::Linear(j))).collect();
+    let rates = [0.02, -0.01, 0.03, 0.0];
+    let delta = 1e-5;
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        assert_eq!(
+            (api.set_input_derivatives)(i.c, eta.as_ptr(), 4, [1; 4].as_ptr(), rates.as_ptr()),
+            0
+        );
+        assert_eq!(
+            (api.get_output_derivatives)(i.c, out.as_ptr(), n, orders.as_ptr(), d.as_mut_ptr()),
+            0
+        );
+        assert_eq!((api.get_real)(i.c, out.as_ptr(), n, y0.as_mut_ptr()), 0);
+        assert_eq!((api.do_step)(i.c, 0.3, delta, 1), 0);
+        assert_eq!((api.get_real)(i.c, out.as_ptr(), n, y1.as_mut_ptr()), 0);
+        assert_eq!((api.do_step)(i.c, 0.3 + delta, delta, 1), 0);
+        assert_eq!((api.get_real)(i.c, out.as_ptr(), n, y2.as_mut_ptr()), 0);
+        assert_eq!(
+            (api.get_output_derivatives)(i.c, out.as_ptr(), 1, [2].as_ptr(), d.as_mut_ptr()),
+            ERROR
+        );
+    }
+    for k in 0..n {
+        // second-order one-sided difference
+        let fd = (-3.0 * y0[k] + 4.0 * y1[k] - y2[k]) / (2.0 * delta);
+        let scale = d[k].abs().max(fd.abs()).max(1e-9);
+        assert!(
+            (fd - d[k]).abs() / scale < 2e-3,
+            "output {k}: derivative {}, difference {fd}",
+            d[k]
+        );
+    }
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}
