@@ -84,44 +84,55 @@ fn fmpy_validate_finds_no_problems() {
     );
 }
 
-#[test]
-fn fmpy_harmonic_track_matches_the_frequency_response() {
+/// Steady-state amplitude of every output in fmpy at `f_hz` against the frequency
+/// response; with `ramps` the inputs are ramps between the samples (fmpy's FMU2Slave with
+/// fmi2SetRealInputDerivatives) and every output is checked, held inputs skip those with
+/// a direct eta feedthrough (the staircase lags the samples by half a step).
+fn check_harmonic(f_hz: f64, ramps: bool) {
     let v = vehicle();
     let leads = axle_leads_s(&v, SPEED_M_PER_S);
     let h = 1e-3;
     let eta0 = 1e-3;
-    for f_hz in [1.0, 4.0, 12.0] {
-        let omega = 2.0 * PI * f_hz;
-        let n = 30_000;
-        let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
-        let eta: Vec<[f64; 4]> = t
-            .iter()
-            .map(|tk| std::array::from_fn(|j| eta0 * (omega * (tk + leads[j])).cos()))
-            .collect();
-        let (names, rows) = run_fmpy(&format!("harmonic-{f_hz}"), &t, &eta, h, false);
-        let expected = frequency_response(&v, ZETA, omega, &leads);
-        let window: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] >= 22.0).collect();
-        let times: Vec<f64> = window.iter().map(|r| r[0]).collect();
-        for (k, o) in Output::all().iter().enumerate() {
-            // inputs are held over each step here: outputs that see eta directly are
-            // checked with ramps in tests/sim_physics.rs
-            if matches!(o, Output::CarbodyAcceleration(_) | Output::StrokeRate(_))
-                || matches!(o, Output::Rate(i) if *i >= 3)
-            {
-                continue;
-            }
-            let col = names.iter().position(|n| *n == output_names()[k]).unwrap();
-            let y: Vec<f64> = window.iter().map(|r| r[col]).collect();
-            let got = amplitude(&times, &y, omega);
-            let want = eta0 * expected[k].norm();
-            let err = (got - want).abs() / want;
-            assert!(
-                err < 5e-3,
-                "{} at {f_hz} Hz: fmpy {got}, FRF {want} ({err})",
-                names[col]
-            );
+    let omega = 2.0 * PI * f_hz;
+    let n = 30_000;
+    let t: Vec<f64> = (0..=n).map(|k| k as f64 * h).collect();
+    let eta: Vec<[f64; 4]> = t
+        .iter()
+        .map(|tk| std::array::from_fn(|j| eta0 * (omega * (tk + leads[j])).cos()))
+        .collect();
+    let (names, rows) = run_fmpy(&format!("harmonic-{f_hz}-{ramps}"), &t, &eta, h, ramps);
+    let expected = frequency_response(&v, ZETA, omega, &leads);
+    let window: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] >= 22.0).collect();
+    let times: Vec<f64> = window.iter().map(|r| r[0]).collect();
+    for (k, o) in Output::all().iter().enumerate() {
+        let feedthrough = matches!(o, Output::CarbodyAcceleration(_) | Output::StrokeRate(_))
+            || matches!(o, Output::Rate(i) if *i >= 3);
+        if feedthrough && !ramps {
+            continue;
         }
+        let col = names.iter().position(|n| *n == output_names()[k]).unwrap();
+        let y: Vec<f64> = window.iter().map(|r| r[col]).collect();
+        let got = amplitude(&times, &y, omega);
+        let want = eta0 * expected[k].norm();
+        let err = (got - want).abs() / want;
+        assert!(
+            err < 5e-3,
+            "{} at {f_hz} Hz (ramps {ramps}): fmpy {got}, FRF {want} ({err})",
+            names[col]
+        );
     }
+}
+
+#[test]
+fn fmpy_harmonic_track_matches_the_frequency_response() {
+    for f_hz in [1.0, 4.0, 12.0] {
+        check_harmonic(f_hz, false);
+    }
+}
+
+#[test]
+fn fmpy_harmonic_track_with_ramps_matches_the_frequency_response_for_every_output() {
+    check_harmonic(6.0, true);
 }
 
 /// The recorded track under the four axles, sampled every 2^-10 s (exact in binary, so
