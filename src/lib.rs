@@ -28,11 +28,13 @@
 pub mod comfort;
 pub mod error;
 pub mod filters;
+pub mod fmi2;
 pub mod frf;
 pub mod model;
 pub mod optimize;
 pub mod quadrature;
 pub mod report;
+pub mod sim;
 pub mod study;
 pub mod track;
 

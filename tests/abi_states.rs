@@ -1,0 +1,303 @@
+//! The C ABI loaded with libloading from the packaged FMU: every function in every
+//! reachable state of the state machine against the one legality table
+//! (`railride::fmi2::machine::LEGAL`), saved-state corruption through the ABI, and many
+//! instances stepping on many threads.
+//! The loader and the logging test host are in `tests/common/abi.rs`.
+#![cfg(all(target_arch = "x86_64", target_os = "linux"))]
+
+mod common;
+
+use common::abi::*;
+use railride::fmi2::machine::{Function, State};
+use railride::fmi2::variables::{Binding, table};
+use railride::sim::Output;
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+/// Calls `f` on `i` with harmless arguments; `state` is a valid saved state.
+fn call(i: &mut Instance, f: Function, state: C) -> c_int {
+    let a = i.api;
+    let c = i.c;
+    let zeta = vr(Binding::Zeta);
+    let eta = vr(Binding::Linear(0));
+    let acc = vr(Binding::Output(Output::CarbodyAcceleration(
+        railride::Point::C,
+    )));
+    let (mut r, mut n, mut s, mut p) = (
+        0.0f64,
+        0 as c_int,
+        std::ptr::null::<c_char>(),
+        std::ptr::null_mut::<c_void>(),
+    );
+    let mut size = 0usize;
+    let mut buf = vec![0 as c_char; 4096];
+    let null_vr = std::ptr::null::<c_uint>();
+    // SAFETY: every pointer is valid for the lengths given.
+    unsafe {
+        match f {
+            Function::SetDebugLogging => (a.set_debug_logging)(c, 1, 0, std::ptr::null()),
+            Function::FreeInstance => {
+                let before = i.messages().len();
+                (a.free_instance)(c);
+                // freed unless the call was refused with a log line
+                i.freed = i.log.lock().unwrap().len() == before;
+                if i.freed { 0 } else { ERROR }
+            }
+            Function::SetupExperiment => (a.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            Function::EnterInitializationMode => (a.enter)(c),
+            Function::ExitInitializationMode => (a.exit)(c),
+            Function::Terminate => (a.terminate)(c),
+            Function::Reset => (a.reset)(c),
+            Function::GetReal => (a.get_real)(c, &zeta, 1, &mut r),
+            Function::GetInteger => (a.get_integer)(c, null_vr, 0, &mut n),
+            Function::GetBoolean => (a.get_boolean)(c, null_vr, 0, &mut n),
+            Function::GetString => (a.get_string)(c, null_vr, 0, &mut s),
+            Function::SetReal => (a.set_real)(c, &eta, 1, &0.0),
+            Function::SetInteger => (a.set_integer)(c, null_vr, 0, &n),
+            Function::SetBoolean => (a.set_boolean)(c, null_vr, 0, &n),
+            Function::SetString => (a.set_string)(c, null_vr, 0, &s),
+            Function::GetFMUstate => {
+                let st = (a.get_state)(c, &mut p);
+                if !p.is_null() {
+                    assert_eq!((a.free_state)(c, &mut p), 0);
+                }
+                st
+            }
+            Function::SetFMUstate => (a.set_state)(c, state),
+            Function::FreeFMUstate => (a.free_state)(c, &mut p),
+            Function::SerializedFMUstateSize => (a.state_size)(c, state, &mut size),
+            Function::SerializeFMUstate => (a.serialize)(c, state, buf.as_mut_ptr(), buf.len()),
+            Function::DeSerializeFMUstate => {
+                let helper = Instance::in_state(a, State::StepComplete);
+                let mut n_bytes = 0;
+                (a.state_size)(helper.c, state, &mut n_bytes);
+                (a.serialize)(helper.c, state, buf.as_mut_ptr(), buf.len());
+                let st = (a.deserialize)(c, buf.as_ptr(), n_bytes, &mut p);
+                if !p.is_null() {
+                    assert_eq!((a.free_state)(helper.c, &mut p), 0);
+                }
+                st
+            }
+            Function::GetDirectionalDerivative => {
+                (a.directional)(c, &acc, 1, &eta, 1, &1.0, &mut r)
+            }
+            Function::SetRealInputDerivatives => (a.set_input_derivatives)(c, &eta, 1, &1, &0.0),
+            Function::GetRealOutputDerivatives => {
+                (a.get_output_derivatives)(c, &acc, 1, &1, &mut r)
+            }
+            Function::DoStep => (a.do_step)(c, 0.0, 1e-3, 1),
+            Function::CancelStep => (a.cancel_step)(c),
+            Function::GetStatus => (a.get_status)(c, 0, &mut n),
+            Function::GetRealStatus => (a.get_real_status)(c, 2, &mut r),
+            Function::GetIntegerStatus => (a.get_integer_status)(c, 0, &mut n),
+            Function::GetBooleanStatus => (a.get_boolean_status)(c, 3, &mut n),
+            Function::GetStringStatus => (a.get_string_status)(c, 1, &mut s),
+        }
+    }
+}
+
+#[test]
+fn every_function_in_every_reachable_state_follows_the_legality_table() {
+    let (api, dir) = library();
+    let reachable = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::Terminated,
+        State::Error,
+    ];
+    let saver = Instance::in_state(&api, State::StepComplete);
+    let mut saved: C = std::ptr::null_mut();
+    // SAFETY: a live instance and a valid slot.
+    assert_eq!(unsafe { (api.get_state)(saver.c, &mut saved) }, 0);
+    let mut cases = 0;
+    for state in reachable {
+        for f in Function::all() {
+            let mut i = Instance::in_state(&api, state);
+            let status = call(&mut i, f, saved);
+            let refused = i
+                .messages()
+                .iter()
+                .any(|m| m == &format!("{} is not allowed in state {state:?}", f.c_name()));
+            if f.allowed_in(state) {
+                assert!(!refused, "{f:?} refused in {state:?}");
+            } else {
+                assert!(
+                    refused && status == ERROR,
+                    "{f:?} in {state:?}: status {status}, log {:?}",
+                    i.messages()
+                );
+            }
+            cases += 1;
+        }
+    }
+    assert_eq!(cases, 5 * 31);
+    // SAFETY: the state is live and freed once.
+    assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, 0);
+    drop(saver);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn corrupt_serialized_states_are_rejected_and_change_nothing() {
+    let (api, dir) = library();
+    let a = Instance::in_state(&api, State::StepComplete);
+    let outputs: Vec<u32> = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .map(|v| v.vr)
+        .collect();
+    let eta = vr(Binding::Linear(0));
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        for k in 0..100 {
+            assert_eq!((api.set_real)(a.c, &eta, 1, &(1e-3 * k as f64).sin()), 0);
+            assert_eq!((api.do_step)(a.c, k as f64 * 1e-3, 1e-3, 1), 0);
+        }
+        let mut state: C = std::ptr::null_mut();
+        assert_eq!((api.get_state)(a.c, &mut state), 0);
+        let mut size = 0;
+        assert_eq!((api.state_size)(a.c, state, &mut size), 0);
+        let mut bytes = vec![0 as c_char; size];
+        assert_eq!((api.serialize)(a.c, state, bytes.as_mut_ptr(), size), 0);
+        let mut before = vec![0.0; outputs.len()];
+        assert_eq!(
+            (api.get_real)(a.c, outputs.as_ptr(), outputs.len(), before.as_mut_ptr()),
+            0
+        );
+        for pos in 0..size {
+            let mut bad = bytes.clone();
+            bad[pos] ^= 0x40;
+            let mut p: C = std::ptr::null_mut();
+            assert_eq!(
+                (api.deserialize)(a.c, bad.as_ptr(), size, &mut p),
+                ERROR,
+                "byte {pos}"
+            );
+            assert!(p.is_null());
+        }
+        for len in [0, 1, size / 2, size - 1] {
+            let mut p: C = std::ptr::null_mut();
+            assert_eq!((api.deserialize)(a.c, bytes.as_ptr(), len, &mut p), ERROR);
+        }
+        let mut after = vec![0.0; outputs.len()];
+        assert_eq!(
+            (api.get_real)(a.c, outputs.as_ptr(), outputs.len(), after.as_mut_ptr()),
+            0
+        );
+        assert_eq!(before, after, "a rejected state changed the instance");
+        // back from the error state with the saved state, and it steps on
+        assert_eq!((api.set_state)(a.c, state), 0);
+        assert_eq!((api.do_step)(a.c, 0.1, 1e-3, 1), 0);
+        assert_eq!((api.free_state)(a.c, &mut state), 0);
+    }
+    drop(a);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn many_instances_on_many_threads_equal_running_them_one_after_another() {
+    let (api, dir) = library();
+    let outputs: Vec<u32> = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .map(|v| v.vr)
+        .collect();
+    let eta: Vec<u32> = (0..4).map(|j| vr(Binding::Linear(j))).collect();
+    let run = |seed: usize| -> Vec<f64> {
+        let i = Instance::in_state(&api, State::StepComplete);
+        let mut y = vec![0.0; outputs.len()];
+        let mut all = Vec::new();
+        // SAFETY: valid pointers and lengths throughout.
+        unsafe {
+            for k in 0..1000 {
+                let t = k as f64 * 1e-3;
+                let e: Vec<f64> = (0..4)
+                    .map(|j| 1e-3 * ((seed + 1) as f64 * t + j as f64).sin())
+                    .collect();
+                assert_eq!((api.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), 0);
+                assert_eq!((api.do_step)(i.c, t, 1e-3, 1), 0);
+                assert_eq!(
+                    (api.get_real)(i.c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
+                    0
+                );
+                all.extend_from_slice(&y);
+            }
+        }
+        all
+    };
+    let n = 32;
+    let sequential: Vec<Vec<f64>> = (0..n).map(run).collect();
+    let parallel: Vec<Vec<f64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..8)
+            .map(|t| {
+                let run = &run;
+                s.spawn(move || {
+                    (t..n)
+                        .step_by(8)
+                        .map(|seed| (seed, run(seed)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        let mut out = vec![Vec::new(); n];
+        for h in handles {
+            for (seed, r) in h.join().unwrap() {
+                out[seed] = r;
+            }
+        }
+        out
+    });
+    for (a, b) in sequential.iter().zip(&parallel) {
+        assert!(
+            a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()),
+            "results differ"
+        );
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn debug_logging_switches_the_declared_categories() {
+    let (api, dir) = library();
+    let i = Instance::in_state(&api, State::StepComplete);
+    let zeta = vr(Binding::Zeta);
+    let mut r = 0.0;
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        assert_eq!((api.get_real)(i.c, &zeta, 1, &mut r), 0);
+        assert!(
+            i.log.lock().unwrap().is_empty(),
+            "loggingOn = false logs no calls"
+        );
+        let calls = [c"logCalls".as_ptr()];
+        assert_eq!((api.set_debug_logging)(i.c, 1, 1, calls.as_ptr()), 0);
+        assert_eq!((api.get_real)(i.c, &zeta, 1, &mut r), 0);
+        let log = i.log.lock().unwrap().clone();
+        assert_eq!(
+            log.last().unwrap(),
+            &(0, "logCalls".to_string(), "fmi2GetReal".to_string())
+        );
+        assert_eq!((api.set_debug_logging)(i.c, 0, 0, std::ptr::null()), 0);
+        i.log.lock().unwrap().clear();
+        // every category off: even the rejection below is silent
+        let out = vr(Binding::Output(Output::Coordinate(0)));
+        assert_eq!((api.set_real)(i.c, &out, 1, &1.0), ERROR);
+        assert!(i.log.lock().unwrap().is_empty());
+        // an unknown category is an error that names the declared ones
+        let errors = [c"logStatusError".as_ptr()];
+        assert_eq!((api.set_debug_logging)(i.c, 1, 1, errors.as_ptr()), 0);
+        let bogus = [c"logEverything".as_ptr()];
+        assert_eq!((api.set_debug_logging)(i.c, 1, 1, bogus.as_ptr()), ERROR);
+        let log = i.log.lock().unwrap().clone();
+        let (status, cat, msg) = log.last().unwrap();
+        assert_eq!((*status, cat.as_str()), (ERROR, "logStatusError"));
+        assert!(
+            msg.contains("logEverything") && msg.contains("logCalls"),
+            "{msg}"
+        );
+        // NULL array with a length
+        assert_eq!((api.set_debug_logging)(i.c, 1, 2, std::ptr::null()), ERROR);
+    }
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}
