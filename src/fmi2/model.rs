@@ -124,9 +124,12 @@ impl Model {
                 }
                 _ => {}
             }
-            check_finite(name, *v)?;
-            if let Some(range) = &var.range {
-                Error::check(name, *v, range.clone())?;
+            // the range check also refuses NaN and infinities, and names the range
+            match &var.range {
+                Some(range) => {
+                    Error::check(name, *v, range.clone())?;
+                }
+                None => check_finite(name, *v)?,
             }
         }
         for (vr, v) in vrs.iter().zip(values) {
