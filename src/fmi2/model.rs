@@ -187,7 +187,16 @@ impl Model {
     /// rest under the current inputs.
     fn ensure_current(&mut self, state: State) -> Result<(), FmiError> {
         if self.vehicle_stale {
-            let vehicle = Vehicle::new(&self.params).map_err(|e| self.named(e))?;
+            let vehicle = match Vehicle::new(&self.params) {
+                Ok(v) => v,
+                Err(e) => {
+                    // a vehicle refused as a whole is not kept: back to the last valid one
+                    let err = self.named(e);
+                    self.params = self.sim.vehicle().params.clone();
+                    self.vehicle_stale = false;
+                    return Err(err);
+                }
+            };
             self.sim.set_vehicle(vehicle);
             self.vehicle_stale = false;
             self.settled = false;
