@@ -32,8 +32,10 @@ pub struct Model {
     sim: Simulator,
     /// Parameters changed since the simulator's vehicle was built.
     vehicle_stale: bool,
-    /// The state is the equilibrium of the current inputs (initialization mode).
+    /// The state is the equilibrium of the current inputs (before initialization ends).
     settled: bool,
+    /// fmi2ExitInitializationMode has succeeded (the run has started).
+    initialized: bool,
     start_time_s: f64,
     stop_time_s: Option<f64>,
 }
@@ -78,6 +80,7 @@ impl Model {
                 .expect("defaults are valid"),
             vehicle_stale: false,
             settled: false,
+            initialized: false,
             start_time_s: 0.0,
             stop_time_s: None,
         }
@@ -201,7 +204,9 @@ impl Model {
             self.vehicle_stale = false;
             self.settled = false;
         }
-        if state == State::InitializationMode && !self.settled {
+        // before the run starts the outputs are those of the equilibrium, also when read
+        // in the Error state entered from initialization mode
+        if !self.initialized && state != State::Instantiated && !self.settled {
             self.sim.settle();
             self.settled = true;
         }
@@ -262,6 +267,7 @@ impl Model {
     pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
         self.ensure_current(State::InitializationMode)?;
         self.sim.set_time_s(self.start_time_s);
+        self.initialized = true;
         Ok(())
     }
 
@@ -466,6 +472,12 @@ impl Model {
         self.start_time_s = saved.start_time_s;
         self.stop_time_s = saved.stop_time_s;
         self.sim.restore(&saved.sim);
-        self.settled = true;
+        // a state saved before the run started is settled again when read or at exit,
+        // as the instance it came from would have been
+        self.initialized = !matches!(
+            saved.machine,
+            State::Instantiated | State::InitializationMode
+        );
+        self.settled = self.initialized;
     }
 }
