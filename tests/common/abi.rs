@@ -6,7 +6,7 @@
 //! fixed argument goes, and the FMU always calls the logger as (..., "%s", text).
 
 use super::{extract, scratch};
-use railride::fmi2::machine::State;
+use railride::fmi2::machine::{Function, State};
 use railride::fmi2::variables::{Binding, guid, table};
 use railride::sim::Output;
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
@@ -142,7 +142,8 @@ impl<'a> Instance<'a> {
             step_finished: std::ptr::null_mut(),
             env: &*log as *const Log as *mut c_void,
         });
-        let g = CString::new(guid()).unwrap();
+        static GUID: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
+        let g = GUID.get_or_init(|| CString::new(guid()).unwrap());
         // SAFETY: valid strings and callbacks that outlive the instance.
         let c = unsafe {
             (api.instantiate)(
@@ -215,4 +216,86 @@ pub fn library() -> (Api, std::path::PathBuf) {
     let dir = scratch("abi-states");
     let lib = extract("binaries/linux64/railride.so", &dir);
     (load(&lib), dir)
+}
+
+/// Calls `f` on `i` with harmless arguments; `state` is a valid saved state.
+pub fn call(i: &mut Instance, f: Function, state: C) -> c_int {
+    let a = i.api;
+    let c = i.c;
+    let zeta = vr(Binding::Zeta);
+    let eta = vr(Binding::Linear(0));
+    let acc = vr(Binding::Output(Output::CarbodyAcceleration(
+        railride::Point::C,
+    )));
+    let (mut r, mut n, mut s, mut p) = (
+        0.0f64,
+        0 as c_int,
+        std::ptr::null::<c_char>(),
+        std::ptr::null_mut::<c_void>(),
+    );
+    let mut size = 0usize;
+    let mut buf = vec![0 as c_char; 4096];
+    let null_vr = std::ptr::null::<c_uint>();
+    // SAFETY: every pointer is valid for the lengths given.
+    unsafe {
+        match f {
+            Function::SetDebugLogging => (a.set_debug_logging)(c, 1, 0, std::ptr::null()),
+            Function::FreeInstance => {
+                let before = i.messages().len();
+                (a.free_instance)(c);
+                // freed unless the call was refused with a log line
+                i.freed = i.log.lock().unwrap().len() == before;
+                if i.freed { 0 } else { ERROR }
+            }
+            Function::SetupExperiment => (a.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            Function::EnterInitializationMode => (a.enter)(c),
+            Function::ExitInitializationMode => (a.exit)(c),
+            Function::Terminate => (a.terminate)(c),
+            Function::Reset => (a.reset)(c),
+            Function::GetReal => (a.get_real)(c, &zeta, 1, &mut r),
+            Function::GetInteger => (a.get_integer)(c, null_vr, 0, &mut n),
+            Function::GetBoolean => (a.get_boolean)(c, null_vr, 0, &mut n),
+            Function::GetString => (a.get_string)(c, null_vr, 0, &mut s),
+            Function::SetReal => (a.set_real)(c, &eta, 1, &0.0),
+            Function::SetInteger => (a.set_integer)(c, null_vr, 0, &n),
+            Function::SetBoolean => (a.set_boolean)(c, null_vr, 0, &n),
+            Function::SetString => (a.set_string)(c, null_vr, 0, &s),
+            Function::GetFMUstate => {
+                let st = (a.get_state)(c, &mut p);
+                if !p.is_null() {
+                    assert_eq!((a.free_state)(c, &mut p), 0);
+                }
+                st
+            }
+            Function::SetFMUstate => (a.set_state)(c, state),
+            Function::FreeFMUstate => (a.free_state)(c, &mut p),
+            Function::SerializedFMUstateSize => (a.state_size)(c, state, &mut size),
+            Function::SerializeFMUstate => (a.serialize)(c, state, buf.as_mut_ptr(), buf.len()),
+            Function::DeSerializeFMUstate => {
+                let helper = Instance::in_state(a, State::StepComplete);
+                let mut n_bytes = 0;
+                (a.state_size)(helper.c, state, &mut n_bytes);
+                (a.serialize)(helper.c, state, buf.as_mut_ptr(), buf.len());
+                let st = (a.deserialize)(c, buf.as_ptr(), n_bytes, &mut p);
+                if !p.is_null() {
+                    assert_eq!((a.free_state)(helper.c, &mut p), 0);
+                }
+                st
+            }
+            Function::GetDirectionalDerivative => {
+                (a.directional)(c, &acc, 1, &eta, 1, &1.0, &mut r)
+            }
+            Function::SetRealInputDerivatives => (a.set_input_derivatives)(c, &eta, 1, &1, &0.0),
+            Function::GetRealOutputDerivatives => {
+                (a.get_output_derivatives)(c, &acc, 1, &1, &mut r)
+            }
+            Function::DoStep => (a.do_step)(c, 0.0, 1e-3, 1),
+            Function::CancelStep => (a.cancel_step)(c),
+            Function::GetStatus => (a.get_status)(c, 0, &mut n),
+            Function::GetRealStatus => (a.get_real_status)(c, 2, &mut r),
+            Function::GetIntegerStatus => (a.get_integer_status)(c, 0, &mut n),
+            Function::GetBooleanStatus => (a.get_boolean_status)(c, 3, &mut n),
+            Function::GetStringStatus => (a.get_string_status)(c, 1, &mut s),
+        }
+    }
 }
