@@ -1,0 +1,44 @@
+//! Regression: a state saved in initialization mode, before the equilibrium was computed,
+//! restored with fmi2SetFMUstate, must start the run at the equilibrium as the instance
+//! it came from would (the restore used to mark the state as settled, so the run
+//! started at rest away from the equilibrium of the inputs).
+#![cfg(all(target_arch = "x86_64", target_os = "linux"))]
+
+mod common;
+
+use common::abi::*;
+use railride::fmi2::machine::State;
+use railride::fmi2::variables::table;
+
+#[test]
+fn a_state_saved_before_exit_restores_to_the_same_start() {
+    let (api, dir) = library();
+    let all: Vec<u32> = table().iter().map(|v| v.vr).collect();
+    let eta: Vec<u32> = (0..4)
+        .map(|j| vr(railride::fmi2::variables::Binding::Linear(j)))
+        .collect();
+    let start = |restore: bool| {
+        let i = Instance::in_state(&api, State::InitializationMode);
+        let mut y = vec![0.0; all.len()];
+        // SAFETY: valid pointers and lengths.
+        unsafe {
+            let e = [3e-3, 2e-3, -1e-3, 1e-3];
+            assert_eq!((api.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), 0);
+            let mut s: C = std::ptr::null_mut();
+            assert_eq!((api.get_state)(i.c, &mut s), 0);
+            if restore {
+                assert_eq!((api.set_state)(i.c, s), 0);
+            }
+            assert_eq!((api.free_state)(i.c, &mut s), 0);
+            assert_eq!((api.exit)(i.c), 0);
+            assert_eq!((api.do_step)(i.c, 0.0, 1e-3, 1), 0);
+            assert_eq!(
+                (api.get_real)(i.c, all.as_ptr(), all.len(), y.as_mut_ptr()),
+                0
+            );
+        }
+        y.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    assert_eq!(start(true), start(false));
+    let _ = std::fs::remove_dir_all(dir);
+}
