@@ -1035,6 +1035,7 @@ fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
         started.elapsed().as_secs_f64()
     );
     assert!(cases.len() >= 300, "{} cases", cases.len());
+    common::figures::check_readme("bad-input cases", cases.len() as u64);
     // SAFETY: the helper's state, freed once.
     ok(unsafe { (api.free_state)(helper.c, &mut state) }, "free");
     drop(helper);
@@ -1079,6 +1080,7 @@ fn every_function_with_a_null_instance_is_refused_and_touches_no_other_instance(
         "with fmi2Instantiate, fmi2GetVersion and fmi2GetTypesPlatform"
     );
     println!("NULL instance: {n} functions refused");
+    common::figures::check_readme("functions refused with a NULL instance", n as u64);
     drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }
@@ -1106,14 +1108,16 @@ fn instantiate_refuses_bad_arguments_and_ignores_odd_resource_locations() {
     let wrong = c"{00000000-0000-0000-0000-000000000000}";
     let g = guid.as_ptr();
     let null = std::ptr::null::<c_char>();
-    let rows: Vec<(
-        &str,
+    /// (what, instanceName, fmuType, GUID, callbacks, expected log line)
+    type Row<'a> = (
+        &'a str,
         *const c_char,
         c_int,
         *const c_char,
         *const Callbacks,
-        Option<&str>,
-    )> = vec![
+        Option<&'a str>,
+    );
+    let rows: Vec<Row> = vec![
         (
             "NULL name",
             null,

@@ -247,6 +247,7 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
         damaged.len(),
         refused
     );
+    common::figures::check_readme("damaged serialized states refused", damaged.len() as u64);
     drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -404,7 +404,12 @@ fn predict(t: &Tables, run: &Run, machine: State, op: &Op) -> (Function, bool) {
             let h = H[*h as usize];
             let within_stop = run
                 .stop
-                .is_none_or(|stop| !(run.t + h > stop + 1e-9 * stop.abs().max(1.0)));
+                // as the FMU compares: a NaN step does not pass the stop time (it is
+                // refused as a step size)
+                .is_none_or(|stop| {
+                    (run.t + h).partial_cmp(&(stop + 1e-9 * stop.abs().max(1.0)))
+                        != Some(std::cmp::Ordering::Greater)
+                });
             let ok = !off && h > 0.0 && h <= 10.0 && within_stop;
             (Function::DoStep, ok)
         }
@@ -802,5 +807,8 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
         started.elapsed().as_secs_f64()
     );
     assert!(n >= total, "{n} of {total} sequences ran");
+    if total >= REGULAR_SEQUENCES {
+        common::figures::check_readme("fuzzed call sequences", n as u64);
+    }
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -132,5 +132,22 @@ fn sixty_four_instances_on_eight_threads_equal_running_them_one_after_another() 
          to sequential ({:.2} s)",
         started.elapsed().as_secs_f64()
     );
+    // README: "threads x instances | T x N", neither larger than tested here
+    let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    let row = readme
+        .lines()
+        .find(|l| l.starts_with("| threads x instances |"))
+        .expect("README.md has the threads row");
+    let cell: Vec<usize> = row
+        .split('|')
+        .nth(2)
+        .unwrap()
+        .split('x')
+        .map(|n| n.trim().parse().unwrap())
+        .collect();
+    assert!(
+        cell[0] <= THREADS && cell[1] <= INSTANCES,
+        "README claims {cell:?}"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -96,5 +96,8 @@ fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
             .map(|l| format!("\n{l}"))
             .collect::<String>()
     );
+    let row = "| valgrind, C hosts incl. error paths | 0 errors, 0 bytes lost |";
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    assert!(readme.contains(row), "README.md: {row}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -93,5 +93,8 @@ fn ten_million_steps_stay_at_the_static_equilibrium() {
          {worst:.1e} (relative), {elapsed:.1} s ({:.0} ns/step)",
         elapsed / steps as f64 * 1e9
     );
+    if steps >= REGULAR_STEPS {
+        common::figures::check_readme("steps without drift", steps as u64);
+    }
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -114,7 +114,7 @@ int main(int argc, char **argv) {
     size_t n_vars, size = 0, len, i;
     fmi2Component c, d;
     fmi2FMUstate saved = NULL, other = NULL, none = NULL;
-    fmi2ValueReference vrs[N_MAX];
+    fmi2ValueReference vrs[N_MAX], unknown;
     fmi2Real before[N_MAX], after[N_MAX], v = 1.0, nan = NAN;
     fmi2Integer n = 0;
     fmi2Byte *bytes, *bad;
@@ -211,9 +211,9 @@ int main(int argc, char **argv) {
     REFUSED(api.SetReal(c, vrs, 2, NULL));
     REFUSED(api.GetInteger(c, vrs, 1, &n));
     REFUSED(api.SetReal(c, &vr_out, 1, &v));
-    vrs[0] = (fmi2ValueReference)n_vars;
-    REFUSED(api.SetReal(c, vrs, 1, &v));
-    vrs[0] = 0;
+    unknown = (fmi2ValueReference)n_vars;
+    REFUSED(api.SetReal(c, &unknown, 1, &v));
+    REFUSED(api.GetReal(c, &unknown, 1, after));
     REFUSED(api.SetReal(c, &vr_eta, 1, &nan));
     REFUSED(api.DoStep(c, 0.1, 0.0, fmi2True));
     REFUSED(api.DoStep(c, 0.1, nan, fmi2True));

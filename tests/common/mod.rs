@@ -4,6 +4,7 @@
 
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 pub mod abi;
+pub mod figures;
 
 use nalgebra::{Complex, DMatrix, DVector};
 use railride::filters::w_ab;
