@@ -18,7 +18,7 @@
 use crate::error::Error;
 use crate::fmi2::FmiError;
 use crate::fmi2::machine::State;
-use crate::fmi2::variables::speed_range;
+use crate::fmi2::variables::{Binding, speed_range, table};
 use crate::model::matrices::Vehicle;
 use crate::model::params::VehicleParams;
 use crate::sim::stepper::{Inputs, Snapshot, damping_factor_range, step_range, zeta_range};
@@ -168,6 +168,17 @@ impl Saved {
         check("last step size", last_step_s, step_range())?;
         for d in damping_factor {
             check("suspension.damping_factor", d, damping_factor_range())?;
+        }
+        // the track inputs and forces within the ranges fmi2SetReal allows
+        for var in table() {
+            if let (Binding::Linear(j), Some(range)) = (var.binding, var.range) {
+                check(&var.name, linear[j], range)?;
+            }
+        }
+        if flags & 1 == 1 && stop < start {
+            return Err(bad(format!(
+                "stop time {stop} s is before the start time {start} s"
+            )));
         }
         Ok(Saved {
             machine,
