@@ -251,3 +251,78 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
     drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Well-formed records (checksum recomputed) with values no fmi2SetReal or
+/// fmi2SetupExperiment could have made: refused when deserialized. The offsets are found
+/// by searching for distinctive values, not taken from the format.
+#[test]
+fn sealed_states_with_impossible_values_are_refused() {
+    let (api, dir) = library();
+    let i = Instance::new(&api);
+    let eta = table()
+        .iter()
+        .find(|v| v.binding == railride::fmi2::variables::Binding::Linear(0))
+        .unwrap()
+        .vr;
+    let (start, stop, marker) = (0.25, 7.77, 1.234_567_89e-4);
+    let mut good = Vec::new();
+    // SAFETY: valid pointers and lengths.
+    unsafe {
+        assert_eq!((api.setup_experiment)(i.c, 0, 0.0, start, 1, stop), 0);
+        assert_eq!((api.enter)(i.c), 0);
+        assert_eq!((api.set_real)(i.c, &eta, 1, &marker), 0);
+        assert_eq!((api.exit)(i.c), 0);
+        let mut s: C = std::ptr::null_mut();
+        let mut size = 0;
+        assert_eq!((api.get_state)(i.c, &mut s), 0);
+        assert_eq!((api.state_size)(i.c, s, &mut size), 0);
+        let mut b = vec![0 as c_char; size];
+        assert_eq!((api.serialize)(i.c, s, b.as_mut_ptr(), size), 0);
+        assert_eq!((api.free_state)(i.c, &mut s), 0);
+        good.extend(b.iter().map(|x| *x as u8));
+    }
+    let find = |x: f64| {
+        let pattern = x.to_le_bytes();
+        let at: Vec<usize> = (0..good.len() - 8)
+            .filter(|k| good[*k..k + 8] == pattern)
+            .collect();
+        assert_eq!(at.len(), 1, "{x} appears {} times", at.len());
+        at[0]
+    };
+    let rows = [
+        (find(marker), 5.0f64, "track.eta_1 = 5 is not allowed"),
+        (find(marker), -1.0, "track.eta_1 = -1 is not allowed"),
+        (
+            find(stop),
+            0.1,
+            "stop time 0.1 s is before the start time 0.25 s",
+        ),
+    ];
+    for (at, x, why) in rows {
+        let mut b = good.clone();
+        b[at..at + 8].copy_from_slice(&x.to_le_bytes());
+        reseal(&mut b);
+        let data = as_c(&b);
+        let mut slot: C = std::ptr::null_mut();
+        let from = i.log.lock().unwrap().len();
+        // SAFETY: `data.len()` readable bytes and a NULL slot.
+        let st = unsafe { (api.deserialize)(i.c, data.as_ptr(), data.len(), &mut slot) };
+        assert_eq!(st, ERROR, "{why}: accepted");
+        assert!(slot.is_null());
+        let log = i.log.lock().unwrap()[from..].to_vec();
+        assert!(log.len() == 1 && log[0].2.contains(why), "{why}: {log:?}");
+    }
+    // the untouched bytes are accepted
+    let data = as_c(&good);
+    let mut slot: C = std::ptr::null_mut();
+    // SAFETY: as above.
+    unsafe {
+        assert_eq!(
+            (api.deserialize)(i.c, data.as_ptr(), data.len(), &mut slot),
+            0
+        );
+        assert_eq!((api.free_state)(i.c, &mut slot), 0);
+    }
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}
