@@ -755,48 +755,77 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
         AtomicUsize::new(0),
     );
     let started = std::time::Instant::now();
+    let done = std::sync::atomic::AtomicBool::new(false);
+    let attempts = AtomicUsize::new(0);
     std::thread::scope(|s| {
-        for k in 0..threads {
-            let (api, tables) = (&api, &tables);
-            let (sequences, calls, rejected) = (&sequences, &calls, &rejected);
-            s.spawn(move || {
-                let mut runner = TestRunner::new(Config {
-                    cases: (total / threads + usize::from(k < total % threads)) as u32,
-                    failure_persistence: None,
-                    max_shrink_iters: 2000,
-                    ..Config::default()
-                });
-                let strategy = (0u8..6, prop::collection::vec(ops(), 1..10));
-                let result = runner.run(&strategy, |(start, tail)| {
-                    let seq: Vec<Op> = prefix(start).into_iter().chain(tail).collect();
-                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                        let mut h = Harness::new(api, tables);
-                        for op in &seq {
-                            h.apply(op);
-                        }
-                        let counts = (h.calls, h.rejected);
-                        h.finish();
-                        counts
-                    }));
-                    match outcome {
-                        Ok((c, r)) => {
-                            sequences.fetch_add(1, Relaxed);
-                            calls.fetch_add(c, Relaxed);
-                            rejected.fetch_add(r, Relaxed);
-                            Ok(())
-                        }
-                        Err(e) => Err(TestCaseError::fail(
-                            e.downcast_ref::<String>()
-                                .cloned()
-                                .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
-                                .unwrap_or_default(),
-                        )),
-                    }
-                });
-                if let Err(e) = result {
-                    panic!("{e}");
+        // no hang: some sequence must finish every 30 s (also while shrinking a failure)
+        let (watched, done) = (&attempts, &done);
+        s.spawn(move || {
+            let mut last = (0, std::time::Instant::now());
+            while !done.load(Relaxed) {
+                std::thread::sleep(std::time::Duration::from_millis(100));
+                let n = watched.load(Relaxed);
+                if n != last.0 {
+                    last = (n, std::time::Instant::now());
+                } else if last.1.elapsed().as_secs() > 30 {
+                    eprintln!("fuzz: no sequence finished for 30 s after {n}: hang");
+                    std::process::abort();
                 }
-            });
+            }
+        });
+        let workers: Vec<_> = (0..threads)
+            .map(|k| {
+                let (api, tables) = (&api, &tables);
+                let (sequences, calls, rejected) = (&sequences, &calls, &rejected);
+                let attempts = &attempts;
+                s.spawn(move || {
+                    let mut runner = TestRunner::new(Config {
+                        cases: (total / threads + usize::from(k < total % threads)) as u32,
+                        failure_persistence: None,
+                        max_shrink_iters: 2000,
+                        ..Config::default()
+                    });
+                    let strategy = (0u8..6, prop::collection::vec(ops(), 1..10));
+                    let result = runner.run(&strategy, |(start, tail)| {
+                        let seq: Vec<Op> = prefix(start).into_iter().chain(tail).collect();
+                        attempts.fetch_add(1, Relaxed);
+                        let outcome =
+                            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                                let mut h = Harness::new(api, tables);
+                                for op in &seq {
+                                    h.apply(op);
+                                }
+                                let counts = (h.calls, h.rejected);
+                                h.finish();
+                                counts
+                            }));
+                        match outcome {
+                            Ok((c, r)) => {
+                                sequences.fetch_add(1, Relaxed);
+                                calls.fetch_add(c, Relaxed);
+                                rejected.fetch_add(r, Relaxed);
+                                Ok(())
+                            }
+                            Err(e) => Err(TestCaseError::fail(
+                                e.downcast_ref::<String>()
+                                    .cloned()
+                                    .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                                    .unwrap_or_default(),
+                            )),
+                        }
+                    });
+                    if let Err(e) = result {
+                        panic!("{e}");
+                    }
+                })
+            })
+            .collect();
+        let outcome: Vec<_> = workers.into_iter().map(|w| w.join()).collect();
+        done.store(true, Relaxed);
+        for o in outcome {
+            if let Err(e) = o {
+                std::panic::resume_unwind(e);
+            }
         }
     });
     let n = sequences.load(Relaxed);
