@@ -1074,6 +1074,15 @@ fn every_function_with_a_null_instance_is_refused_and_touches_no_other_instance(
     );
     // SAFETY: a live state, freed once.
     ok(unsafe { (api.free_state)(i.c, &mut state) }, "free");
+    // the table names every exported function that takes an instance
+    // SAFETY: railride's library, only symbols looked up.
+    let lib = unsafe { libloading::Library::new(dir.join("railride.so")) }.unwrap();
+    for f in Function::all() {
+        // SAFETY: only the address is taken.
+        let sym = unsafe { lib.get::<*const c_void>(f.c_name().as_bytes()) };
+        assert!(sym.is_ok(), "{} is not exported", f.c_name());
+    }
+    drop(lib);
     assert_eq!(
         n + 3,
         34,
