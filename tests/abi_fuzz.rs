@@ -11,7 +11,7 @@
 //! compared bit for bit.
 //!
 //! Regular run: 100,000 sequences on two threads. Long run:
-//! `RAILRIDE_FUZZ_CASES=2000000 cargo test --release --test abi_fuzz -- --nocapture`.
+//! `RAILRIDE_FUZZ_CASES=500000 cargo test --release --test abi_fuzz -- --nocapture`.
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
 mod common;
