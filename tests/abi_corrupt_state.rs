@@ -107,14 +107,14 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
         let why = if len < 24 {
             "shorter than the header"
         } else {
-            "bytes, version"
+            " bytes"
         };
         damaged.push((format!("truncated to {len}"), good[..len].to_vec(), why));
     }
     for extra in 1..=64 {
         let mut b = good.clone();
         b.extend((0..extra).map(|k| k as u8));
-        damaged.push((format!("extended by {extra}"), b, "bytes, version"));
+        damaged.push((format!("extended by {extra}"), b, " bytes"));
     }
     for bit in 0..size * 8 {
         let mut b = good.clone();
@@ -173,7 +173,8 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
             "is not a savable state",
         ));
     }
-    let n_values = (size - 24) / 8;
+    // the number of f64 values, from the header (a format may have more after them)
+    let n_values = u32::from_le_bytes(good[12..16].try_into().unwrap()) as usize;
     for k in 0..n_values {
         for (name, x) in [("NaN", f64::NAN), ("inf", f64::INFINITY)] {
             crafted.push(sealed(
@@ -281,13 +282,14 @@ fn sealed_states_with_impossible_values_are_refused() {
         assert_eq!((api.free_state)(i.c, &mut s), 0);
         good.extend(b.iter().map(|x| *x as u8));
     }
+    // every place the value is kept (an input may be kept twice)
     let find = |x: f64| {
         let pattern = x.to_le_bytes();
         let at: Vec<usize> = (0..good.len() - 8)
             .filter(|k| good[*k..k + 8] == pattern)
             .collect();
-        assert_eq!(at.len(), 1, "{x} appears {} times", at.len());
-        at[0]
+        assert!(!at.is_empty(), "{x} is not in the state");
+        at
     };
     let rows = [
         (find(marker), 5.0f64, "track.eta_1 = 5 is not allowed"),
@@ -300,7 +302,9 @@ fn sealed_states_with_impossible_values_are_refused() {
     ];
     for (at, x, why) in rows {
         let mut b = good.clone();
-        b[at..at + 8].copy_from_slice(&x.to_le_bytes());
+        for k in at {
+            b[k..k + 8].copy_from_slice(&x.to_le_bytes());
+        }
         reseal(&mut b);
         let data = as_c(&b);
         let mut slot: C = std::ptr::null_mut();

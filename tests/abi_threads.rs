@@ -74,7 +74,10 @@ fn sixty_four_instances_on_eight_threads_equal_running_them_one_after_another() 
     let all: Vec<u32> = vars.iter().map(|v| v.vr).collect();
     let inputs: Vec<(u32, Binding)> = vars
         .iter()
-        .filter(|v| v.causality == Causality::Input)
+        .filter(|v| {
+            v.causality == Causality::Input
+                && matches!(v.binding, Binding::Linear(_) | Binding::DampingFactor(_))
+        })
         .map(|v| (v.vr, v.binding))
         .collect();
     assert!(

@@ -56,6 +56,11 @@ fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
         .find(|v| v.causality == Causality::Output)
         .unwrap()
         .vr;
+    // the outputs of the simulator, one after another from the first
+    let n_outputs = vars[output as usize..]
+        .iter()
+        .take_while(|v| matches!(v.binding, Binding::Output(_)))
+        .count();
     let out = Command::new("valgrind")
         .args([
             "--error-exitcode=1",
@@ -68,6 +73,7 @@ fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
         .arg(guid())
         .arg(eta.to_string())
         .arg(output.to_string())
+        .arg(n_outputs.to_string())
         .arg(vars.len().to_string())
         .output()
         .expect("valgrind is installed");

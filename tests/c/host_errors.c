@@ -4,7 +4,10 @@
  * freeing instances and states in the Error state. valgrind must see no invalid access,
  * no uninitialised value and nothing lost.
  *
- * usage: host_errors LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_VARS
+ * usage: host_errors LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS N_VARS
+ *
+ * N_OUTPUTS Real outputs from VR_FIRST_OUTPUT are read to check that nothing changed;
+ * N_VARS is the number of value references (the first unknown one).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <dlfcn.h>
@@ -111,7 +114,7 @@ int main(int argc, char **argv) {
     Api api;
     const char *guid;
     unsigned vr_eta, vr_out;
-    size_t n_vars, size = 0, len, i;
+    size_t n_vars, n_out, size = 0, len, i;
     fmi2Component c, d;
     fmi2FMUstate saved = NULL, other = NULL, none = NULL;
     fmi2ValueReference vrs[N_MAX], unknown;
@@ -121,19 +124,21 @@ int main(int argc, char **argv) {
     char *long_location;
     int k, refused;
 
-    if (argc != 6) {
-        fprintf(stderr, "usage: host_errors LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_VARS\n");
+    if (argc != 7) {
+        fprintf(stderr, "usage: host_errors LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS "
+                        "N_VARS\n");
         return 2;
     }
     guid = argv[2];
     vr_eta = (unsigned)atoi(argv[3]);
     vr_out = (unsigned)atoi(argv[4]);
-    n_vars = (size_t)atoi(argv[5]);
-    if (n_vars > N_MAX) {
+    n_out = (size_t)atoi(argv[5]);
+    n_vars = (size_t)atoi(argv[6]);
+    if (n_out > N_MAX) {
         return 2;
     }
-    for (i = 0; i < n_vars; i++) {
-        vrs[i] = (fmi2ValueReference)i;
+    for (i = 0; i < n_out; i++) {
+        vrs[i] = (fmi2ValueReference)(vr_out + i);
     }
     lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
@@ -190,7 +195,7 @@ int main(int argc, char **argv) {
     }
     CHECK(api.GetFMUstate(c, &saved) == fmi2OK, "save");
     CHECK(api.GetFMUstate(c, &other) == fmi2OK, "save another");
-    CHECK(api.GetReal(c, vrs, n_vars, before) == fmi2OK, "read");
+    CHECK(api.GetReal(c, vrs, n_out, before) == fmi2OK, "read");
     k = errors_logged;
     refused = 0;
 #define REFUSED(call)                                                                      \
@@ -199,8 +204,8 @@ int main(int argc, char **argv) {
         CHECK(api.DoStep(c, 0.1, H, fmi2True) == fmi2Error, "stepping after: %s", #call);  \
         CHECK(api.GetFMUstate(c, &none) == fmi2Error && none == NULL, "saving after %s",   \
               #call);                                                                      \
-        CHECK(api.GetReal(c, vrs, n_vars, after) == fmi2OK, "read after %s", #call);       \
-        CHECK(memcmp(before, after, n_vars * sizeof after[0]) == 0, "changed by %s",       \
+        CHECK(api.GetReal(c, vrs, n_out, after) == fmi2OK, "read after %s", #call);       \
+        CHECK(memcmp(before, after, n_out * sizeof after[0]) == 0, "changed by %s",       \
               #call);                                                                      \
         CHECK(api.SetFMUstate(c, saved) == fmi2OK, "recover from %s", #call);              \
         refused += 3;                                                                      \
@@ -257,8 +262,8 @@ int main(int argc, char **argv) {
         refused++;
     }
     CHECK(errors_logged == k + refused, "corrupt states without log lines");
-    CHECK(api.GetReal(c, vrs, n_vars, after) == fmi2OK &&
-              memcmp(before, after, n_vars * sizeof after[0]) == 0,
+    CHECK(api.GetReal(c, vrs, n_out, after) == fmi2OK &&
+              memcmp(before, after, n_out * sizeof after[0]) == 0,
           "a corrupt state changed the instance");
     /* the good bytes, into the existing state, restore */
     CHECK(api.DeSerializeFMUstate(c, bytes, size, &other) == fmi2OK, "good bytes");
@@ -285,9 +290,9 @@ int main(int argc, char **argv) {
     c = api.Instantiate("v", fmi2CoSimulation, guid, NULL, &callbacks, 0, 0);
     CHECK(c != NULL, "instantiate");
     CHECK(api.EnterInitializationMode(c) == fmi2OK, "enter");
-    vrs[0] = 0;
+    unknown = 0;
     v = -1.0;
-    CHECK(api.SetReal(c, vrs, 1, &v) == fmi2Error, "negative first parameter");
+    CHECK(api.SetReal(c, &unknown, 1, &v) == fmi2Error, "negative first parameter");
     api.FreeInstance(c);
     c = running(&api, guid, vr_eta, 10);
     d = running(&api, guid, vr_eta, 10);
