@@ -112,10 +112,10 @@ fmi2Status fmi2Reset(fmi2Component c);
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference *vr, size_t nvr, fmi2Real *value);
 
 /**
- * No Integer variables: only nvr = 0 succeeds.
+ * Reads the Integer and Enumeration variables (`track.source`, `track.seed`).
  *
  * # Safety
- * `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+ * `c` must be NULL or a live instance; `vr` and `value` NULL or of length `nvr`.
  */
 fmi2Status fmi2GetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,
@@ -156,10 +156,11 @@ fmi2Status fmi2SetReal(fmi2Component c,
                        const fmi2Real *value);
 
 /**
- * No Integer variables: only nvr = 0 succeeds.
+ * Sets the Integer and Enumeration parameters (`track.source`, `track.seed`); all
+ * values are checked before any is stored.
  *
  * # Safety
- * `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+ * `c` must be NULL or a live instance; `vr` and `value` NULL or of length `nvr`.
  */
 fmi2Status fmi2SetInteger(fmi2Component c,
                           const fmi2ValueReference *vr,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="railride" guid="{4df513f9-c5c8-d7cc-8d58-fb224c4fcc72}" description="Vertical ride comfort of a railway coach: flexible carbody on two bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2" version="0.1.0" license="MIT OR Apache-2.0" generationTool="railride fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="railride" guid="{0887cdcd-b33b-b85f-3b06-4d7f66a9d97f}" description="Vertical ride comfort of a railway coach: flexible carbody on two bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2" version="0.1.0" license="MIT OR Apache-2.0" generationTool="railride fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="railride" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -48,7 +48,20 @@
     <Unit name="N.m2">
       <BaseUnit kg="1" m="3" s="-2"/>
     </Unit>
+    <Unit name="rad.m">
+      <BaseUnit m="1" rad="1"/>
+    </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="TrackSource">
+      <Enumeration>
+        <Item name="axles" value="1" description="four inputs track.eta_1..4, one per axle"/>
+        <Item name="profile" value="2" description="one input track.eta at the leading axle, delayed to the others by distance"/>
+        <Item name="harmonic" value="3" description="internal rail eta_0 cos(2 pi s / Lambda)"/>
+        <Item name="random" value="4" description="internal random ORE B176 rail (track.A, track.seed)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Rejected calls and values, with the reason (on unless switched off)"/>
     <Category name="logStatusWarning" description="Warnings"/>
@@ -125,7 +138,7 @@
     <ScalarVariable name="suspension.zeta_c" valueReference="22" description="Secondary vertical damping ratio zeta_c: c_zc = zeta_c sqrt(k_zc m_c) per side" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.15" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.speed" valueReference="23" description="Running speed V; the axle inputs are given by the master, so V is information for track sources that delay one profile to the four axles" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="vehicle.speed" valueReference="23" description="Running speed V: the carbody centre travels V h per communication step (held over the step, may change between steps), which moves the internal track sources (profile, harmonic, random) under the axles; not used by `axles`" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" displayUnit="km/h" start="55.55555555555556"/>
     </ScalarVariable>
     <ScalarVariable name="track.eta_1" valueReference="24" description="Vertical track irregularity under axle 1 (leading axle of bogie 1), up positive" causality="input" variability="continuous">
@@ -230,12 +243,72 @@
     <ScalarVariable name="carbody.vel_B2" valueReference="57" description="Vertical carbody velocity above bogie pivot B2 (skyhook control)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <ScalarVariable name="track.source" valueReference="58" description="Which source feeds the axles: axles = the four inputs track.eta_1..4; profile = the input track.eta at the leading axle, delayed to axles 2-4 by distance; harmonic = internal rail track.harmonic.amplitude cos(2 pi s / track.harmonic.wavelength); random = internal ORE B176 rail of roughness track.A and seed track.seed" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TrackSource" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.eta" valueReference="59" description="Vertical irregularity under the leading axle (profile source; ignored by the others), up positive; recorded against distance and replayed to axles 2-4, held over a step or ramped with its derivative (fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.harmonic.amplitude" valueReference="60" description="Amplitude eta_0 of the harmonic rail eta(s) = eta_0 cos(2 pi s / Lambda), s the distance of the rail point (harmonic source)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.001" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.harmonic.wavelength" valueReference="61" description="Wavelength Lambda of the harmonic rail (harmonic source)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="20" min="0.1" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.A" valueReference="62" description="Roughness A of the ORE B176 spectrum of the random rail: low-quality track 1.08e-6 (default), high-quality track 4.032e-7 rad m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.m" start="0.00000108"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.seed" valueReference="63" description="Seed of the random rail: the same seed gives the same rail, bit for bit, on every run, for every step size and across FMU states" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.distance" valueReference="64" description="Distance travelled by the carbody centre since the start (integral of vehicle.speed)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.eta_applied_1" valueReference="65" description="Irregularity applied under axle 1 at the current time, from whichever source feeds the axles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.eta_applied_2" valueReference="66" description="Irregularity applied under axle 2 at the current time, from whichever source feeds the axles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.eta_applied_3" valueReference="67" description="Irregularity applied under axle 3 at the current time, from whichever source feeds the axles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.eta_applied_4" valueReference="68" description="Irregularity applied under axle 4 at the current time, from whichever source feeds the axles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.rms5_C" valueReference="69" description="rms of comfort.aw_C (at the carbody centre C) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.N_MV_C" valueReference="70" description="EN 12299 standard method, vertical part, at the carbody centre C: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_C so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.N_gauss_C" valueReference="71" description="Gaussian estimate of N_MV at the carbody centre C, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_C over every step so far; 0 before the first step" causality="output" variability="discrete">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.rms5_B1" valueReference="72" description="rms of comfort.aw_B1 (above the front bogie pivot B1) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.N_MV_B1" valueReference="73" description="EN 12299 standard method, vertical part, above the front bogie pivot B1: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_B1 so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.N_gauss_B1" valueReference="74" description="Gaussian estimate of N_MV above the front bogie pivot B1, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B1 over every step so far; 0 before the first step" causality="output" variability="discrete">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.rms5_B2" valueReference="75" description="rms of comfort.aw_B2 (above the rear bogie pivot B2) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.N_MV_B2" valueReference="76" description="EN 12299 standard method, vertical part, above the rear bogie pivot B2: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_B2 so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.N_gauss_B2" valueReference="77" description="Gaussian estimate of N_MV above the rear bogie pivot B2, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B2 over every step so far; 0 before the first step" causality="output" variability="discrete">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies="25 26 27 28 29 30 31 32"/>
-      <Unknown index="34" dependencies="25 26 27 28 29 30 31 32"/>
-      <Unknown index="35" dependencies="25 26 27 28 29 30 31 32"/>
+      <Unknown index="33" dependencies="25 26 27 28 29 30 31 32 60"/>
+      <Unknown index="34" dependencies="25 26 27 28 29 30 31 32 60"/>
+      <Unknown index="35" dependencies="25 26 27 28 29 30 31 32 60"/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
@@ -249,16 +322,30 @@
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies="25 26"/>
-      <Unknown index="50" dependencies="25 26"/>
+      <Unknown index="49" dependencies="25 26 60"/>
+      <Unknown index="50" dependencies="25 26 60"/>
       <Unknown index="51" dependencies="27 28"/>
       <Unknown index="52" dependencies="27 28"/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies="25 26"/>
+      <Unknown index="55" dependencies="25 26 60"/>
       <Unknown index="56" dependencies="27 28"/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies="25 60"/>
+      <Unknown index="67" dependencies="26"/>
+      <Unknown index="68" dependencies="27"/>
+      <Unknown index="69" dependencies="28"/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="33"/>
@@ -287,6 +374,20 @@
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 use railride::fmi2::MODEL_IDENTIFIER;
 use railride::fmi2::model::DEFAULT_STEP_S;
 use railride::fmi2::variables::{
-    Binding, Causality, LOG_CATEGORIES, UNITS, Variability, Variable, guid, table,
+    Binding, Causality, LOG_CATEGORIES, TRACK_SOURCE_TYPE, UNITS, VarType, Variability, Variable,
+    guid, table,
 };
 use railride::sim::NU;
 use railride::sim::system::feedthrough;
@@ -91,10 +92,27 @@ fn output_dependencies(vars: &[Variable]) -> Vec<(usize, String)> {
                             .map(|b| index_of(Binding::DampingFactor(b))),
                     )
                     .collect();
+                // with the profile source track.eta is the leading axle's input
+                if row[0] {
+                    list.push(index_of(Binding::TrackEta));
+                }
                 list.sort_unstable();
                 let text: Vec<String> = list.iter().map(|k| k.to_string()).collect();
                 Some((i + 1, text.join(" ")))
             }
+            // the height under axle j is eta_j (axles) or track.eta (profile, axle 1)
+            Binding::AppliedHeight(j) => {
+                let mut list = vec![index_of(Binding::Linear(j))];
+                if j == 0 {
+                    list.push(index_of(Binding::TrackEta));
+                }
+                list.sort_unstable();
+                let text: Vec<String> = list.iter().map(|k| k.to_string()).collect();
+                Some((i + 1, text.join(" ")))
+            }
+            // the distance and the statistics at a communication point depend only on
+            // the past
+            Binding::Distance | Binding::Comfort(..) => Some((i + 1, String::new())),
             _ => None,
         })
         .collect()
@@ -141,13 +159,30 @@ pub fn model_description() -> String {
                     Causality::Parameter => Some("exact".into()),
                     _ => None,
                 },
-                real: Real {
+                real: (v.var_type == VarType::Real).then(|| Real {
                     unit: v.unit.into(),
                     display_unit: v.display_unit.map(Into::into),
                     start: v.start,
                     min: v.range.as_ref().and_then(|r| bound(r.min_inclusive, r.min)),
                     max: v.range.as_ref().and_then(|r| bound(r.max_inclusive, r.max)),
-                },
+                }),
+                integer: (v.var_type == VarType::Integer).then(|| Integer {
+                    start: v.start.map(|x| x as i32),
+                    min: v
+                        .range
+                        .as_ref()
+                        .and_then(|r| bound(r.min_inclusive, r.min))
+                        .map(|x| x as i32),
+                    max: v
+                        .range
+                        .as_ref()
+                        .and_then(|r| bound(r.max_inclusive, r.max))
+                        .map(|x| x as i32),
+                }),
+                enumeration: (v.var_type == VarType::Enumeration).then(|| Enumeration {
+                    declared_type: TRACK_SOURCE_TYPE.0.into(),
+                    start: v.start.map(|x| x as i32),
+                }),
             }
         })
         .collect();
@@ -193,6 +228,22 @@ pub fn model_description() -> String {
             provides_directional_derivative: true,
         },
         unit_definitions: UnitDefinitions { units },
+        type_definitions: TypeDefinitions {
+            simple_types: vec![SimpleType {
+                name: TRACK_SOURCE_TYPE.0.into(),
+                enumeration: EnumerationType {
+                    items: TRACK_SOURCE_TYPE
+                        .1
+                        .iter()
+                        .map(|(value, name, description)| Item {
+                            name: (*name).into(),
+                            value: *value,
+                            description: (*description).into(),
+                        })
+                        .collect(),
+                },
+            }],
+        },
         log_categories: LogCategories {
             categories: LOG_CATEGORIES
                 .iter()
@@ -302,8 +353,9 @@ The run starts at rest under the inputs present at <code>fmi2ExitInitializationM
 dynamics: the master gives the four axle inputs.</p>
 <p>Directional derivatives (<code>fmi2GetDirectionalDerivative</code>) of outputs with
 respect to inputs are exact. Output derivatives of order 1 are available. FMU states can be
-saved, restored (also into another instance) and serialized ({size} bytes, versioned,
-checksummed).</p>
+saved, restored (also into another instance) and serialized (versioned,
+checksummed; {size} bytes plus the track source's state, about 28 kB with the random
+rail).</p>
 <h2>Logging categories</h2><ul>{cats}</ul>
 <h2>Variables</h2>
 <table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>allowed</th><th>description</th></tr>
@@ -312,7 +364,7 @@ checksummed).</p>
 "#,
         version = env!("CARGO_PKG_VERSION"),
         tunable = tunable.join(", "),
-        size = railride::fmi2::snapshot::SIZE,
+        size = railride::fmi2::snapshot::FIXED_SIZE,
         cats = LOG_CATEGORIES
             .iter()
             .map(|(n, d)| format!("<li><code>{n}</code>: {}</li>", escape(d)))

@@ -29,6 +29,8 @@ pub struct FmiModelDescription {
     pub co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
     pub unit_definitions: UnitDefinitions,
+    #[serde(rename = "TypeDefinitions")]
+    pub type_definitions: TypeDefinitions,
     #[serde(rename = "LogCategories")]
     pub log_categories: LogCategories,
     #[serde(rename = "DefaultExperiment")]
@@ -106,6 +108,40 @@ pub struct DisplayUnit {
     pub factor: f64,
 }
 
+/// `<TypeDefinitions>`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType")]
+    pub simple_types: Vec<SimpleType>,
+}
+
+/// `<SimpleType>` (enumerations only).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "Enumeration")]
+    pub enumeration: EnumerationType,
+}
+
+/// `<Enumeration>` of a SimpleType.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnumerationType {
+    #[serde(rename = "Item")]
+    pub items: Vec<Item>,
+}
+
+/// `<Item>` of an enumeration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Item {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(rename = "@description")]
+    pub description: String,
+}
+
 /// `<LogCategories>`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LogCategories {
@@ -140,7 +176,7 @@ pub struct ModelVariables {
     pub variables: Vec<ScalarVariable>,
 }
 
-/// `<ScalarVariable>` (Reals only).
+/// `<ScalarVariable>`: exactly one of `real`, `integer`, `enumeration`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ScalarVariable {
     #[serde(rename = "@name")]
@@ -155,8 +191,36 @@ pub struct ScalarVariable {
     pub variability: String,
     #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
     pub initial: Option<String>,
-    #[serde(rename = "Real")]
-    pub real: Real,
+    #[serde(rename = "Real", default, skip_serializing_if = "Option::is_none")]
+    pub real: Option<Real>,
+    #[serde(rename = "Integer", default, skip_serializing_if = "Option::is_none")]
+    pub integer: Option<Integer>,
+    #[serde(
+        rename = "Enumeration",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub enumeration: Option<Enumeration>,
+}
+
+/// `<Integer>`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Integer {
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<i32>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+}
+
+/// `<Enumeration>` of a variable.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Enumeration {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: String,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<i32>,
 }
 
 /// `<Real>`.

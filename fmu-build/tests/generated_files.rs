@@ -5,6 +5,7 @@
 use fmu_build::{
     HEADER_PATH, MODEL_DESCRIPTION_PATH, header, model_description, workspace_root, xml,
 };
+use railride::fmi2::variables::VarType;
 
 fn check(path: &str, fresh: &str) {
     let file = workspace_root().join(path);
@@ -38,8 +39,30 @@ fn model_description_parses_back_and_matches_the_table() {
     for (sv, v) in md.model_variables.variables.iter().zip(&table) {
         assert_eq!(sv.name, v.name);
         assert_eq!(sv.value_reference, v.vr);
-        assert_eq!(sv.real.unit, v.unit);
-        assert_eq!(sv.real.start, v.start);
+        match v.var_type {
+            VarType::Real => {
+                let real = sv.real.as_ref().expect("a Real");
+                assert_eq!(real.unit, v.unit);
+                assert_eq!(real.start, v.start);
+            }
+            VarType::Integer => {
+                let int = sv.integer.as_ref().expect("an Integer");
+                assert_eq!(int.start.map(f64::from), v.start);
+            }
+            VarType::Enumeration => {
+                let e = sv.enumeration.as_ref().expect("an Enumeration");
+                assert_eq!(e.start.map(f64::from), v.start);
+                let declared = &md.type_definitions.simple_types[0];
+                assert_eq!(declared.name, e.declared_type);
+                let items: Vec<&str> = declared
+                    .enumeration
+                    .items
+                    .iter()
+                    .map(|i| i.name.as_str())
+                    .collect();
+                assert_eq!(items, ["axles", "profile", "harmonic", "random"]);
+            }
+        }
     }
     // every output is in Outputs and InitialUnknowns, in order
     let outputs: Vec<usize> = table
@@ -64,6 +87,7 @@ fn model_description_parses_back_and_matches_the_table() {
         .collect();
     assert_eq!(initial, outputs);
     // weighted accelerations depend on no input directly, carbody accelerations on all
+    // (the four eta_j, track.eta for the profile source, forces and damping factors)
     for u in &md.model_structure.outputs.unknowns {
         let name = &table[u.index - 1].name;
         let deps = u.dependencies.as_deref().unwrap();
@@ -71,7 +95,12 @@ fn model_description_parses_back_and_matches_the_table() {
             assert_eq!(deps, "", "{name}");
         }
         if name.starts_with("carbody.acc_") {
-            assert_eq!(deps.split(' ').count(), 8, "{name}");
+            assert_eq!(deps.split(' ').count(), 9, "{name}");
+            let eta = table.iter().position(|v| v.name == "track.eta").unwrap() + 1;
+            assert!(deps.split(' ').any(|d| d == eta.to_string()), "{name}");
+        }
+        if name.starts_with("track.distance") {
+            assert_eq!(deps, "", "{name}");
         }
     }
     assert_eq!(md.default_experiment.step_size, 1e-3);

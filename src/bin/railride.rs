@@ -1,5 +1,5 @@
-//! The `railride` command: modal analysis, comfort at one operating point, and the full
-//! damping study. Parsing and printing only; the work is in the library.
+//! The `railride` command: modal analysis, comfort at one operating point, the full
+//! damping study and a time-domain ride. Parsing and printing only; the work is in the library.
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -11,7 +11,9 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use railride::comfort::ComfortModel;
 use railride::error::Range;
 use railride::model::modes::modes;
+use railride::report::ride::FrequencyDomain;
 use railride::report::{self, StagedOutput};
+use railride::ride::{RideConfig, run_ride};
 use railride::study::{self, Grid, StudyConfig};
 use railride::track::{TrackQuality, TrackSpectrum};
 use railride::{Error, Vehicle, VehicleParams};
@@ -92,6 +94,43 @@ enum Command {
         /// Weights of C, B1, B2 in the weighted-sum compromise criterion.
         #[arg(long, value_name = "W_C,W_B1,W_B2", default_value = "1,1,1", value_parser = parse_weights, allow_hyphen_values = true)]
         weights: [f64; 3],
+    },
+    /// Time-domain ride on a random ORE B176 rail through the FMU's stepping code: EN 12299
+    /// N_MV (5 s blocks) and the Gaussian estimate next to the frequency-domain N_MV;
+    /// ride.csv and SVG figures.
+    Ride {
+        /// Running speed [km/h].
+        #[arg(long, value_name = "V", value_parser = parse_speed, allow_negative_numbers = true)]
+        speed_kmh: f64,
+        /// Secondary vertical damping ratio zeta_c.
+        #[arg(long, value_name = "Z", value_parser = parse_zeta, allow_negative_numbers = true)]
+        zeta: f64,
+        #[command(flatten)]
+        track: TrackArg,
+        /// Recorded duration [s], after 20 s of settling that is discarded.
+        #[arg(
+            long,
+            value_name = "S",
+            default_value_t = 300.0,
+            allow_negative_numbers = true
+        )]
+        duration: f64,
+        /// Seed of the random rail.
+        #[arg(long, value_name = "S", default_value_t = 1)]
+        seed: u64,
+        /// Time step [s].
+        #[arg(
+            long,
+            value_name = "H",
+            default_value_t = 0.001,
+            allow_negative_numbers = true
+        )]
+        step: f64,
+        /// Output directory (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "ride")]
+        out: PathBuf,
+        #[command(flatten)]
+        params: ParamsArg,
     },
     /// Print the vehicle parameters as JSON (the defaults, or a checked --params file): a
     /// starting point for your own parameter file.
@@ -270,6 +309,28 @@ fn run(command: Command) -> Result<(), Failure> {
             let vehicle = Vehicle::new(&load_params(&params)?)?;
             study(&vehicle, &config, &out)?;
         }
+        Command::Ride {
+            speed_kmh,
+            zeta,
+            track,
+            duration,
+            seed,
+            step,
+            out,
+            params,
+        } => {
+            let mut config = RideConfig::new(
+                speed_kmh / 3.6,
+                zeta,
+                TrackSpectrum::ore_b176(track.track),
+                seed,
+            );
+            config.duration_s = duration;
+            config.step_s = step;
+            // about 100 samples per second in ride.csv
+            config.record_every = ((0.01 / step).round() as usize).max(1);
+            ride(&load_params(&params)?, &config, &out)?;
+        }
         Command::Params { params } => emit(&(load_params(&params)?.to_json() + "\n"))?,
     }
     Ok(())
@@ -308,6 +369,20 @@ fn study(vehicle: &Vehicle, config: &StudyConfig, out: &Path) -> Result<(), Fail
     let result = result?;
     let written = report::write_study(&result, staged)?;
     emit(&report::tables::summary(&result))?;
+    emit(&format!(
+        "wrote {} files to {}\n",
+        written.len(),
+        out.display()
+    ))
+}
+
+fn ride(params: &VehicleParams, config: &RideConfig, out: &Path) -> Result<(), Failure> {
+    let staged = StagedOutput::new(out)?;
+    let result = run_ride(params, config)?;
+    let model = ComfortModel::standard(&Vehicle::new(params)?);
+    let freq = FrequencyDomain::of(&model, config, &result);
+    let written = report::ride::write_ride(&result, &freq, staged)?;
+    emit(&report::ride::ride_summary(config, &result, &freq))?;
     emit(&format!(
         "wrote {} files to {}\n",
         written.len(),

@@ -19,6 +19,7 @@ pub mod machine;
 pub mod model;
 pub mod names;
 pub mod snapshot;
+pub mod track_vars;
 pub mod variables;
 
 /// A rejected call: the message names the variable, the value and what is allowed.

@@ -10,12 +10,18 @@ use crate::fmi2::FmiError;
 use crate::fmi2::machine::State;
 use crate::fmi2::snapshot::Saved;
 use crate::fmi2::variables::{
-    Binding, Causality, DEFAULT_SPEED_M_PER_S, DEFAULT_ZETA_C, Variability, Variable, table,
+    Binding, Causality, DEFAULT_SPEED_M_PER_S, DEFAULT_ZETA_C, VarType, Variability, Variable,
+    table,
 };
 use crate::model::matrices::Vehicle;
 use crate::model::params::VehicleParams;
+use crate::ride::RideDrive;
 use crate::sim::system::{CoachSystem, NU, NX, NY, Operating};
 use crate::sim::{Output, Simulator};
+use crate::track::TrackSourceKind;
+
+mod track;
+pub use track::TrackParams;
 
 /// Default communication step [s] (the DefaultExperiment's).
 pub const DEFAULT_STEP_S: f64 = 1e-3;
@@ -36,6 +42,17 @@ pub struct Model {
     settled: bool,
     start_time_s: f64,
     stop_time_s: Option<f64>,
+    /// The track source's parameters.
+    track: TrackParams,
+    /// `track.eta` and its rate [m, m/s] (profile source).
+    leading: (f64, f64),
+    /// `track.eta_1..4` as the master set them (the simulator's inputs only with the
+    /// `axles` source).
+    external_eta: [f64; 4],
+    /// Track source, distance and comfort statistics.
+    drive: RideDrive,
+    /// Track parameters or the vehicle changed since `drive` was built.
+    drive_stale: bool,
 }
 
 impl Default for Model {
@@ -69,9 +86,18 @@ impl Model {
                 _ => NOT_OUTPUT,
             })
             .collect();
+        let track = TrackParams::default();
+        let drive = track
+            .drive(&params)
+            .expect("the default track parameters are valid");
         Self {
             output_slot,
             table,
+            track,
+            leading: (0.0, 0.0),
+            external_eta: [0.0; 4],
+            drive,
+            drive_stale: false,
             params,
             speed_m_per_s: DEFAULT_SPEED_M_PER_S,
             sim: Simulator::new(vehicle, DEFAULT_ZETA_C, DEFAULT_STEP_S)
@@ -124,6 +150,13 @@ impl Model {
                 }
                 _ => {}
             }
+            if var.var_type != VarType::Real {
+                return Err(FmiError(format!(
+                    "{name} (value reference {vr}) is an {:?} variable: set it with \
+                     fmi2SetInteger",
+                    var.var_type
+                )));
+            }
             check_finite(name, *v)?;
             if let Some(range) = &var.range {
                 Error::check(name, *v, range.clone())?;
@@ -142,6 +175,13 @@ impl Model {
                 Binding::Speed => self.speed_m_per_s = *v,
                 // a new value starts a new piece of the input: held until a derivative
                 // is set for it (masters set the value first, then the derivative)
+                Binding::Linear(j) if j < 4 => {
+                    self.external_eta[j] = *v;
+                    if self.track.source == TrackSourceKind::Axles {
+                        self.sim.set_linear_input(j, *v);
+                        self.sim.set_linear_rate(j, 0.0);
+                    }
+                }
                 Binding::Linear(j) => {
                     self.sim.set_linear_input(j, *v);
                     self.sim.set_linear_rate(j, 0.0);
@@ -150,7 +190,7 @@ impl Model {
                     self.sim.set_damping_factor(i, *v)?;
                     self.sim.set_damping_factor_rate(i, 0.0);
                 }
-                Binding::Output(_) => unreachable!("outputs rejected above"),
+                other => self.set_track_real(other, *v),
             }
             self.settled = false;
         }
@@ -188,8 +228,10 @@ impl Model {
             self.sim.set_vehicle(vehicle);
             self.vehicle_stale = false;
             self.settled = false;
+            self.drive_stale = true;
         }
         if state == State::InitializationMode && !self.settled {
+            self.place_on_track()?;
             self.sim.settle();
             self.settled = true;
         }
@@ -202,7 +244,17 @@ impl Model {
         for vr in vrs {
             match self.output_slot.get(*vr as usize) {
                 None => return Err(self.variable(*vr).expect_err("unknown")),
-                Some(slot) => any_output |= *slot != NOT_OUTPUT,
+                Some(_) if self.table[*vr as usize].var_type != VarType::Real => {
+                    return Err(FmiError(format!(
+                        "{} (value reference {vr}) is an {:?} variable: read it with \
+                         fmi2GetInteger",
+                        self.table[*vr as usize].name, self.table[*vr as usize].var_type
+                    )));
+                }
+                Some(slot) => {
+                    any_output |= *slot != NOT_OUTPUT
+                        || self.table[*vr as usize].causality == Causality::Output
+                }
             }
         }
         let y = if any_output {
@@ -220,9 +272,13 @@ impl Model {
                     Binding::Vehicle(field) => *self.params.value_mut(field).expect("field"),
                     Binding::Zeta => self.sim.zeta_c(),
                     Binding::Speed => self.speed_m_per_s,
+                    Binding::Linear(j) if j < 4 && self.track.source != TrackSourceKind::Axles => {
+                        self.external_eta[j]
+                    }
                     Binding::Linear(j) => self.sim.inputs().linear[j],
                     Binding::DampingFactor(i) => self.sim.inputs().damping_factor[i],
                     Binding::Output(_) => unreachable!("outputs have a slot"),
+                    other => self.track_real(other)?,
                 }
             };
         }
@@ -269,7 +325,10 @@ impl Model {
                 "a step of {h_s} s from {t_s} s passes the stop time {stop} s"
             )));
         }
-        self.sim.step(h_s)?;
+        self.drive
+            .step(&mut self.sim, self.speed_m_per_s, self.leading, h_s)?;
+        // the leading input is extrapolated with its derivative, as the others are
+        self.leading.0 += self.leading.1 * h_s;
         self.sim.set_time_s(t_s + h_s);
         Ok(())
     }
@@ -290,10 +349,12 @@ impl Model {
         Ok(var.binding)
     }
 
-    fn output_of(&self, vr: u32) -> Result<Output, FmiError> {
+    /// The simulator output of `vr`, `None` for the track and comfort outputs.
+    fn any_output_of(&self, vr: u32) -> Result<Option<Output>, FmiError> {
         let var = self.variable(vr)?;
         match var.binding {
-            Binding::Output(o) => Ok(o),
+            Binding::Output(o) => Ok(Some(o)),
+            _ if var.causality == Causality::Output => Ok(None),
             _ => Err(FmiError(format!(
                 "{} (value reference {vr}) is not an output",
                 var.name
@@ -328,8 +389,10 @@ impl Model {
         }
         for (vr, v) in vrs.iter().zip(values) {
             match self.table[*vr as usize].binding {
+                Binding::Linear(j) if j < 4 && self.track.source != TrackSourceKind::Axles => {}
                 Binding::Linear(j) => self.sim.set_linear_rate(j, *v),
                 Binding::DampingFactor(i) => self.sim.set_damping_factor_rate(i, *v),
+                Binding::TrackEta => self.leading.1 = *v,
                 _ => unreachable!("inputs only"),
             }
         }
@@ -344,9 +407,9 @@ impl Model {
         out: &mut [f64],
     ) -> Result<(), FmiError> {
         Self::check_orders(orders)?;
-        let outputs: Vec<Output> = vrs
+        let outputs: Vec<Option<Output>> = vrs
             .iter()
-            .map(|vr| self.output_of(*vr))
+            .map(|vr| self.any_output_of(*vr))
             .collect::<Result<_, _>>()?;
         let sys = self.sim.system();
         let (x, u, du) = (
@@ -360,7 +423,11 @@ impl Model {
                     + (0..NU).map(|j| sys.b[(i, j)] * u[j]).sum::<f64>()
             })
             .collect();
-        for (o, y) in outputs.iter().zip(out.iter_mut()) {
+        for ((o, y), vr) in outputs.iter().zip(out.iter_mut()).zip(vrs) {
+            let Some(o) = o else {
+                *y = self.track_output_derivative(self.table[*vr as usize].binding);
+                continue;
+            };
             let k = o.index();
             *y = (0..NX).map(|j| sys.c[(k, j)] * xdot[j]).sum::<f64>()
                 + (0..NU).map(|j| sys.d[(k, j)] * du[j]).sum::<f64>();
@@ -379,9 +446,9 @@ impl Model {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), FmiError> {
-        let outputs: Vec<Output> = unknowns
+        let outputs: Vec<Option<Output>> = unknowns
             .iter()
-            .map(|vr| self.output_of(*vr))
+            .map(|vr| self.any_output_of(*vr))
             .collect::<Result<_, _>>()?;
         let inputs: Vec<Binding> = knowns
             .iter()
@@ -412,12 +479,24 @@ impl Model {
             (0..NX).map(|j| s.c[(k, j)] * x[j]).sum::<f64>()
                 + (0..NU).map(|j| s.d[(k, j)] * u[j]).sum::<f64>()
         };
-        for (o, dy) in outputs.iter().zip(dv_unknown.iter_mut()) {
-            let k = o.index();
+        let axles = self.track.source == TrackSourceKind::Axles;
+        let profile = self.track.source == TrackSourceKind::Profile;
+        for ((o, dy), vr) in outputs.iter().zip(dv_unknown.iter_mut()).zip(unknowns) {
             *dy = 0.0;
+            let Some(o) = o else {
+                let unknown = self.table[*vr as usize].binding;
+                for (b, dv) in inputs.iter().zip(dv_known) {
+                    *dy += Self::track_partial(unknown, *b, self.track.source) * dv;
+                }
+                continue;
+            };
+            let k = o.index();
             for (b, dv) in inputs.iter().zip(dv_known) {
                 let partial = match b {
+                    Binding::Linear(j) if *j < 4 && !axles => 0.0,
                     Binding::Linear(j) => sys.d[(k, *j)],
+                    Binding::TrackEta if profile => sys.d[(k, 0)],
+                    Binding::TrackEta => 0.0,
                     Binding::DampingFactor(i) => {
                         let s = shifted[*i].as_ref().expect("built for this input");
                         value(s, k) - value(&sys, k)
@@ -439,6 +518,10 @@ impl Model {
             start_time_s: self.start_time_s,
             stop_time_s: self.stop_time_s,
             sim: self.sim.snapshot(),
+            track: self.track,
+            leading: self.leading,
+            external_eta: self.external_eta,
+            drive: self.drive.clone(),
         }
     }
 
@@ -454,6 +537,11 @@ impl Model {
         self.start_time_s = saved.start_time_s;
         self.stop_time_s = saved.stop_time_s;
         self.sim.restore(&saved.sim);
+        self.track = saved.track;
+        self.leading = saved.leading;
+        self.external_eta = saved.external_eta;
+        self.drive = saved.drive.clone();
+        self.drive_stale = false;
         self.settled = true;
     }
 }

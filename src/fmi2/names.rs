@@ -125,7 +125,7 @@ pub struct UnitDef {
 }
 
 /// Every unit the table uses.
-pub const UNITS: [UnitDef; 14] = [
+pub const UNITS: [UnitDef; 15] = [
     UnitDef {
         name: "1",
         exponents: [0, 0, 0, 0],
@@ -194,6 +194,11 @@ pub const UNITS: [UnitDef; 14] = [
     UnitDef {
         name: "N.m2",
         exponents: [1, 3, -2, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "rad.m",
+        exponents: [0, 1, 0, 1],
         display: &[],
     },
 ];

@@ -2,7 +2,9 @@
 //! units, causality, start values and descriptions. The FMU's get/set dispatch, the
 //! generated modelDescription.xml and the documentation page all read this table.
 //!
-//! Value references are the positions in [`table`]. All variables are Reals.
+//! Value references are the positions in [`table`], unique over all types. Most
+//! variables are Reals; `track.source` is an Enumeration and `track.seed` an Integer
+//! (both set and read with fmi2SetInteger / fmi2GetInteger).
 
 use crate::error::Range;
 use crate::model::params::VehicleParams;
@@ -29,6 +31,7 @@ pub fn guid() -> String {
         feed(&mut h, v.variability.as_str());
         feed(&mut h, v.unit);
         feed(&mut h, &format!("{:?}", v.start));
+        feed(&mut h, &format!("{:?}", v.var_type));
     }
     let a = h;
     feed(&mut h, "railride");
@@ -65,6 +68,36 @@ impl Causality {
     }
 }
 
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    /// fmi2Real.
+    Real,
+    /// fmi2Integer.
+    Integer,
+    /// An enumeration (an fmi2Integer) of the named type in [`TRACK_SOURCE_TYPE`].
+    Enumeration,
+}
+
+/// The enumeration type of `track.source`: its name and (value, item, description).
+pub const TRACK_SOURCE_TYPE: (&str, [(i32, &str, &str); 4]) = (
+    "TrackSource",
+    [
+        (1, "axles", "four inputs track.eta_1..4, one per axle"),
+        (
+            2,
+            "profile",
+            "one input track.eta at the leading axle, delayed to the others by distance",
+        ),
+        (3, "harmonic", "internal rail eta_0 cos(2 pi s / Lambda)"),
+        (
+            4,
+            "random",
+            "internal random ORE B176 rail (track.A, track.seed)",
+        ),
+    ],
+);
+
 /// FMI variability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
@@ -72,6 +105,8 @@ pub enum Variability {
     Fixed,
     /// May change at communication points.
     Tunable,
+    /// Changes only at communication points (the comfort statistics).
+    Discrete,
     /// Changes continuously.
     Continuous,
 }
@@ -82,6 +117,7 @@ impl Variability {
         match self {
             Variability::Fixed => "fixed",
             Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
             Variability::Continuous => "continuous",
         }
     }
@@ -102,6 +138,35 @@ pub enum Binding {
     DampingFactor(usize),
     /// An output of the simulator.
     Output(Output),
+    /// `track.source`, the 1-based item of [`TRACK_SOURCE_TYPE`].
+    TrackSource,
+    /// `track.eta`, the profile source's input at the leading axle [m].
+    TrackEta,
+    /// Harmonic amplitude [m].
+    HarmonicAmplitude,
+    /// Harmonic wavelength [m].
+    HarmonicWavelength,
+    /// Roughness A of the random rail [rad m].
+    Roughness,
+    /// Seed of the random rail.
+    Seed,
+    /// Distance travelled by the carbody centre [m].
+    Distance,
+    /// Height applied under axle j [m].
+    AppliedHeight(usize),
+    /// A comfort statistic at a point.
+    Comfort(ComfortOutput, crate::model::points::Point),
+}
+
+/// The EN 12299 statistics the FMU outputs per point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ComfortOutput {
+    /// rms over the last completed 5 s block [m/s^2].
+    Rms5,
+    /// 6 a_95 of the completed block values.
+    NMv,
+    /// 6 Phi^-1(0.95) times the running rms.
+    NGauss,
 }
 
 /// One scalar variable.
@@ -127,6 +192,8 @@ pub struct Variable {
     pub range: Option<Range>,
     /// What the variable is bound to.
     pub binding: Binding,
+    /// The FMI base type.
+    pub var_type: VarType,
 }
 
 /// Default running speed [m/s] (200 km/h).
@@ -163,6 +230,7 @@ pub fn table() -> Vec<Variable> {
             start,
             range,
             binding,
+            var_type: VarType::Real,
         });
     };
     let defaults = VehicleParams::default();
@@ -197,8 +265,9 @@ pub fn table() -> Vec<Variable> {
     );
     push(
         "vehicle.speed".into(),
-        "Running speed V; the axle inputs are given by the master, so V is information \
-         for track sources that delay one profile to the four axles"
+        "Running speed V: the carbody centre travels V h per communication step (held \
+         over the step, may change between steps), which moves the internal track \
+         sources (profile, harmonic, random) under the axles; not used by `axles`"
             .into(),
         Parameter,
         Tunable,
@@ -278,7 +347,19 @@ pub fn table() -> Vec<Variable> {
             Binding::Output(o),
         );
     }
+    super::track_vars::push_track_and_comfort(&mut push);
+    set_types(&mut t);
     t
+}
+
+fn set_types(t: &mut [Variable]) {
+    for v in t {
+        v.var_type = match v.binding {
+            Binding::TrackSource => VarType::Enumeration,
+            Binding::Seed => VarType::Integer,
+            _ => VarType::Real,
+        };
+    }
 }
 
 #[cfg(test)]
@@ -292,7 +373,7 @@ mod tests {
         names.sort();
         names.dedup();
         assert_eq!(names.len(), t.len());
-        for v in &t {
+        for v in t.iter().filter(|v| v.var_type == VarType::Real) {
             let unit = UNITS.iter().find(|u| u.name == v.unit).expect(v.unit);
             if let Some(d) = v.display_unit {
                 assert!(unit.display.iter().any(|(n, _)| *n == d), "{}", v.name);

@@ -33,7 +33,7 @@ pub const NORMAL_QUANTILE_95: f64 = 1.644_853_626_951_472_2;
 /// The percentile EN 12299 takes of the block values.
 pub const PERCENTILE: f64 = 0.95;
 
-const SNAPSHOT_TAG: &[u8; 4] = b"RCS1";
+const SNAPSHOT_TAG: &[u8; 4] = b"RCS2";
 
 /// The p-quantile (0 <= p <= 1) of ascending `sorted` values by linear interpolation
 /// between order statistics (Hyndman-Fan type 7); 0 for an empty slice.
@@ -60,6 +60,9 @@ pub struct ComfortStatistics {
     /// 5 s / h, rounded to the integer when h divides 5 s.
     samples_per_block: f64,
     samples: u64,
+    /// Time fed so far in units of h (= `samples` when every step is h), exact integers
+    /// while it is.
+    position: f64,
     /// Index of the block being filled (= number of completed blocks).
     block_index: u64,
     /// Sum of a_w^2 times the fraction of each sample inside the current block.
@@ -93,6 +96,7 @@ impl ComfortStatistics {
             sample_time_s,
             samples_per_block,
             samples: 0,
+            position: 0.0,
             block_index: 0,
             block_sum_sq: 0.0,
             total_sum_sq: 0.0,
@@ -114,14 +118,40 @@ impl ComfortStatistics {
     /// Adds the weighted acceleration a_w [m/s^2] of the next step; refuses non-finite
     /// values, which would poison every statistic from then on.
     pub fn push(&mut self, weighted_acceleration_m_per_s2: f64) -> Result<(), Error> {
+        self.push_span(weighted_acceleration_m_per_s2, 1.0)
+    }
+
+    /// Adds a_w [m/s^2] held over `duration_s` (> 0) instead of one sample time: a
+    /// communication step of another size. The sample counts as duration / h samples in
+    /// the blocks and the running rms; with every step equal to h this is [`Self::push`].
+    pub fn push_for(
+        &mut self,
+        weighted_acceleration_m_per_s2: f64,
+        duration_s: f64,
+    ) -> Result<(), Error> {
+        Error::check(
+            "comfort statistics sample duration [s]",
+            duration_s,
+            Range::open(0.0, f64::INFINITY).describe("positive and finite"),
+        )?;
+        let span = duration_s / self.sample_time_s;
+        let span = if (span - 1.0).abs() <= 1e-9 {
+            1.0
+        } else {
+            span
+        };
+        self.push_span(weighted_acceleration_m_per_s2, span)
+    }
+
+    fn push_span(&mut self, weighted_acceleration_m_per_s2: f64, span: f64) -> Result<(), Error> {
         let a = Error::check(
             "weighted acceleration a_w [m/s^2]",
             weighted_acceleration_m_per_s2,
             Range::open(f64::NEG_INFINITY, f64::INFINITY).describe("finite"),
         )?;
         let a2 = a * a;
-        let mut start = self.samples as f64;
-        let end = start + 1.0;
+        let mut start = self.position;
+        let end = start + span;
         loop {
             let boundary = (self.block_index + 1) as f64 * self.samples_per_block;
             if end >= boundary {
@@ -137,7 +167,8 @@ impl ComfortStatistics {
             }
         }
         self.samples += 1;
-        self.total_sum_sq += a2;
+        self.position = end;
+        self.total_sum_sq += a2 * span;
         Ok(())
     }
 
@@ -186,7 +217,7 @@ impl ComfortStatistics {
         if self.samples == 0 {
             0.0
         } else {
-            (self.total_sum_sq / self.samples as f64).sqrt()
+            (self.total_sum_sq / self.position).sqrt()
         }
     }
 
@@ -200,6 +231,7 @@ impl ComfortStatistics {
         let mut w = ByteWriter::new(SNAPSHOT_TAG);
         w.f64(self.sample_time_s)
             .u64(self.samples)
+            .f64(self.position)
             .u64(self.block_index)
             .f64(self.block_sum_sq)
             .f64(self.total_sum_sq)
@@ -213,6 +245,7 @@ impl ComfortStatistics {
         let mut r = ByteReader::new(bytes, SNAPSHOT_TAG, "comfort statistics")?;
         let mut s = Self::new(r.f64()?)?;
         s.samples = r.u64()?;
+        s.position = r.f64_in("elapsed samples", Range::non_negative())?;
         let blocks = r.u64()?;
         s.block_sum_sq = r.f64_in("block sum of squares", Range::non_negative())?;
         s.total_sum_sq = r.f64_in("total sum of squares", Range::non_negative())?;
@@ -220,7 +253,7 @@ impl ComfortStatistics {
         s.sorted_block_rms = r.f64s(Range::exactly(blocks as f64))?;
         r.finish()?;
         s.block_index = blocks;
-        let blocks_by_samples = s.samples as f64 / s.samples_per_block;
+        let blocks_by_samples = s.position / s.samples_per_block;
         if (blocks_by_samples - blocks as f64).abs() > 1.0 + 1e-9 * blocks_by_samples {
             return Err(Error::parameter(
                 "saved comfort statistics state: completed blocks",

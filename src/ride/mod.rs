@@ -1,8 +1,12 @@
 //! Time-domain ride evaluation: online EN 12299 comfort statistics and the Welch PSD
 //! used to compare a simulated ride with the frequency-domain study.
 
+pub mod drive;
 pub mod en12299;
+pub mod run;
 pub mod welch;
 
+pub use drive::RideDrive;
 pub use en12299::ComfortStatistics;
+pub use run::{RideConfig, RideResult, RideSample, run_ride};
 pub use welch::{Psd, Welch, welch_psd};

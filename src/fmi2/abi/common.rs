@@ -286,10 +286,10 @@ pub unsafe extern "C" fn fmi2GetReal(
     }
 }
 
-/// No Integer variables: only nvr = 0 succeeds.
+/// Reads the Integer and Enumeration variables (`track.source`, `track.seed`).
 ///
 /// # Safety
-/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+/// `c` must be NULL or a live instance; `vr` and `value` NULL or of length `nvr`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(
     c: fmi2Component,
@@ -297,12 +297,13 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    // not used by this FMU: value
-    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
-        with_component(c, Function::GetInteger, |_| {
-            only_reals(slice(vr, nvr, "vr")?, "n Integer")
+        with_component(c, Function::GetInteger, |comp| {
+            let vrs = slice(vr, nvr, "vr")?;
+            let values = slice_mut(value, nvr, "value")?;
+            comp.model.get_integer(vrs, values)?;
+            Ok(OK)
         })
     }
 }
@@ -371,10 +372,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     }
 }
 
-/// No Integer variables: only nvr = 0 succeeds.
+/// Sets the Integer and Enumeration parameters (`track.source`, `track.seed`); all
+/// values are checked before any is stored.
 ///
 /// # Safety
-/// `c` must be NULL or a live instance; `vr` NULL or of length `nvr`.
+/// `c` must be NULL or a live instance; `vr` and `value` NULL or of length `nvr`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetInteger(
     c: fmi2Component,
@@ -382,12 +384,13 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    // not used by this FMU: value
-    let _ = value;
     // SAFETY: forwarded contract.
     unsafe {
-        with_component(c, Function::SetInteger, |_| {
-            only_reals(slice(vr, nvr, "vr")?, "n Integer")
+        with_component(c, Function::SetInteger, |comp| {
+            let vrs = slice(vr, nvr, "vr")?;
+            let values = slice(value, nvr, "value")?;
+            comp.model.set_integer(comp.machine, vrs, values)?;
+            Ok(OK)
         })
     }
 }

@@ -276,7 +276,7 @@ fn only_reals(vrs: &[fmi2ValueReference], kind: &str) -> Result<fmi2Status, FmiE
     match vrs.first() {
         None => Ok(OK),
         Some(vr) => Err(FmiError(format!(
-            "value reference {vr} is not a{kind} variable: this FMU has only Real variables"
+            "value reference {vr} is not a{kind} variable: this FMU has no{kind} variables"
         ))),
     }
 }

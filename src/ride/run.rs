@@ -1,0 +1,182 @@
+//! A whole time-domain ride at constant speed on a random ORE B176 rail, through the
+//! same stepping code as the FMU ([`RideDrive`] driving a [`Simulator`]): the engine of
+//! `railride ride` and of the agreement tests against the frequency-domain study.
+//!
+//! The vehicle starts at rest (static equilibrium) on the rail, then runs
+//! [`RideConfig::settle_s`] seconds whose results are discarded, so that the start-up
+//! transient (the slowest mode, carbody bounce at about 1 Hz with zeta_c = 0.15, decays
+//! as e^(-t / 1.1 s)) does not enter the statistics; the recorded ride follows on the
+//! same rail. Everything of the recorded part is accumulated online (EN 12299
+//! statistics, rms, Welch PSDs); only a decimated time history is kept.
+
+use crate::error::{Error, Range};
+use crate::model::matrices::Vehicle;
+use crate::model::params::VehicleParams;
+use crate::model::points::Point;
+use crate::ride::drive::RideDrive;
+use crate::ride::en12299::ComfortStatistics;
+use crate::ride::welch::{Psd, Welch};
+use crate::sim::{Output, Simulator};
+use crate::track::{AxleOffsets, TrackSource, TrackSpectrum};
+
+/// What to ride.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideConfig {
+    /// Constant running speed V [m/s].
+    pub speed_m_per_s: f64,
+    /// Secondary damping ratio zeta_c.
+    pub zeta_c: f64,
+    /// The rail's spectrum.
+    pub spectrum: TrackSpectrum,
+    /// The rail's seed.
+    pub seed: u64,
+    /// Length of the recorded ride [s].
+    pub duration_s: f64,
+    /// Step [s].
+    pub step_s: f64,
+    /// Settling run before the record [s].
+    pub settle_s: f64,
+    /// Keep every n-th step in the time history (0: keep none).
+    pub record_every: usize,
+    /// Welch segment length [samples] (a power of two).
+    pub welch_segment: usize,
+}
+
+impl RideConfig {
+    /// A 5 minute ride at 1 kHz after 20 s of settling, history every 10 ms, Welch
+    /// segments of 8192 samples (0.12 Hz bins at 1 kHz).
+    pub fn new(speed_m_per_s: f64, zeta_c: f64, spectrum: TrackSpectrum, seed: u64) -> Self {
+        Self {
+            speed_m_per_s,
+            zeta_c,
+            spectrum,
+            seed,
+            duration_s: 300.0,
+            step_s: 1e-3,
+            settle_s: 20.0,
+            record_every: 10,
+            welch_segment: 8192,
+        }
+    }
+}
+
+/// One kept instant of the ride.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RideSample {
+    /// Time since the start of the record [s].
+    pub time_s: f64,
+    /// Distance of the carbody centre since the start of the settling run [m].
+    pub distance_m: f64,
+    /// Heights under the four axles [m].
+    pub heights_m: [f64; 4],
+    /// Carbody accelerations at C, B1, B2 [m/s^2].
+    pub acc_m_per_s2: [f64; 3],
+    /// W_ab-weighted accelerations at C, B1, B2 [m/s^2].
+    pub aw_m_per_s2: [f64; 3],
+}
+
+/// The results of a ride.
+#[derive(Debug, Clone)]
+pub struct RideResult {
+    /// EN 12299 statistics of the weighted accelerations at C, B1, B2.
+    pub comfort: [ComfortStatistics; 3],
+    /// rms of the carbody accelerations at C, B1, B2 over the record [m/s^2].
+    pub acc_rms_m_per_s2: [f64; 3],
+    /// rms of the weighted accelerations [m/s^2].
+    pub aw_rms_m_per_s2: [f64; 3],
+    /// Welch PSDs of the weighted accelerations (spec's 1/pi convention, rad/s).
+    pub aw_psd: [Psd; 3],
+    /// Welch PSDs of the carbody accelerations.
+    pub acc_psd: [Psd; 3],
+    /// The decimated time history.
+    pub history: Vec<RideSample>,
+    /// Number of recorded steps.
+    pub steps: u64,
+}
+
+fn steps_for(what: &str, duration_s: f64, step_s: f64) -> Result<u64, Error> {
+    let n = (duration_s / step_s).round();
+    Error::check(
+        what,
+        n,
+        Range::closed(0.0, 1e9).describe("between 0 and 1e9 steps"),
+    )?;
+    Ok(n as u64)
+}
+
+/// Rides `params`' coach as `config` says.
+pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResult, Error> {
+    Error::check(
+        "ride duration [s]",
+        config.duration_s,
+        Range::closed(5.0, 86_400.0).describe("at least one 5 s block, at most a day"),
+    )?;
+    Error::check(
+        "speed [m/s]",
+        config.speed_m_per_s,
+        Range::open(0.0, 150.0).describe("positive and below 150 m/s (540 km/h)"),
+    )?;
+    Error::check(
+        "step [s]",
+        config.step_s,
+        Range::closed(1e-5, 0.01).describe("between 10 us and 10 ms"),
+    )?;
+    let vehicle = Vehicle::new(params)?;
+    let axles = AxleOffsets::from_params(params);
+    let source = TrackSource::random(config.spectrum, config.seed, &axles)?;
+    let mut drive = RideDrive::new(axles, source);
+    let mut sim = Simulator::new(vehicle, config.zeta_c, config.step_s)?;
+    drive.place(&mut sim, 0.0)?;
+    sim.settle();
+    let (v, h) = (config.speed_m_per_s, config.step_s);
+    for _ in 0..steps_for("settling steps", config.settle_s, h)? {
+        drive.step(&mut sim, v, (0.0, 0.0), h)?;
+    }
+    drive.reset_comfort();
+    let n = steps_for("ride steps", config.duration_s, h)?;
+    let new_welch = || Welch::new(h, config.welch_segment);
+    let mut aw_welch = [new_welch()?, new_welch()?, new_welch()?];
+    let mut acc_welch = [new_welch()?, new_welch()?, new_welch()?];
+    let (mut acc_sq, mut aw_sq) = ([0.0; 3], [0.0; 3]);
+    let mut history =
+        Vec::with_capacity((n as usize).checked_div(config.record_every).unwrap_or(0) + 1);
+    for k in 0..n {
+        drive.step(&mut sim, v, (0.0, 0.0), h)?;
+        let y = sim.outputs();
+        let acc = Point::ALL.map(|p| y[Output::CarbodyAcceleration(p).index()]);
+        let aw = Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
+        for i in 0..3 {
+            acc_sq[i] += acc[i] * acc[i];
+            aw_sq[i] += aw[i] * aw[i];
+            acc_welch[i].push(acc[i]);
+            aw_welch[i].push(aw[i]);
+        }
+        if config.record_every > 0 && (k + 1) % config.record_every as u64 == 0 {
+            let u = sim.inputs().linear;
+            history.push(RideSample {
+                time_s: (k + 1) as f64 * h,
+                distance_m: drive.distance_m(),
+                heights_m: [u[0], u[1], u[2], u[3]],
+                acc_m_per_s2: acc,
+                aw_m_per_s2: aw,
+            });
+        }
+    }
+    let comfort = drive
+        .comfort()
+        .cloned()
+        .expect("at least one step was recorded");
+    let rms = |sq: [f64; 3]| sq.map(|s| (s / n as f64).sqrt());
+    let psd = |w: &[Welch; 3]| -> Result<[Psd; 3], Error> {
+        Ok([w[0].estimate()?, w[1].estimate()?, w[2].estimate()?])
+    };
+    Ok(RideResult {
+        comfort,
+        acc_rms_m_per_s2: rms(acc_sq),
+        aw_rms_m_per_s2: rms(aw_sq),
+        aw_psd: psd(&aw_welch)?,
+        acc_psd: psd(&acc_welch)?,
+        history,
+        steps: n,
+    })
+}
