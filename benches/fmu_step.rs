@@ -4,7 +4,11 @@
 //! `cargo bench --bench fmu_step` prints: one fmi2DoStep plus reading all outputs at a
 //! 1 ms step; the same with four inputs set per step; 300,000 steps (five minutes of
 //! ride at 1 kHz); and the cost of a step that needs a new discretisation (step-size or
-//! damping change), against one that finds it in the cache.
+//! damping change), against one that finds it in the cache. Then the time-domain ride:
+//! 300,000 steps on the random rail (`track.source = random`) with the comfort
+//! statistics, through the library's `RideDrive` + `Simulator` and through the C ABI
+//! (reading the 9 comfort outputs and the 3 weighted accelerations every step), at 200
+//! and 300 km/h (target < 0.2 s).
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::time::Instant;
@@ -56,6 +60,7 @@ struct Api {
     set_real: unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> c_int,
     get_real: unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_int,
     do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
+    set_integer: unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_int,
 }
 
 /// Builds (if needed) and loads the release library: `cargo bench` builds the rlib with
@@ -83,6 +88,7 @@ fn load() -> Api {
             set_real: *lib.get(b"fmi2SetReal").unwrap(),
             get_real: *lib.get(b"fmi2GetReal").unwrap(),
             do_step: *lib.get(b"fmi2DoStep").unwrap(),
+            set_integer: *lib.get(b"fmi2SetInteger").unwrap(),
             _lib: lib,
         }
     }
@@ -119,8 +125,52 @@ fn library_only() {
     );
 }
 
+/// Best of 5 wall-clock times [s] of `f`.
+fn best_of_5(mut f: impl FnMut() -> f64) -> (f64, f64) {
+    let mut best = f64::INFINITY;
+    let mut sum = 0.0;
+    for _ in 0..5 {
+        let start = Instant::now();
+        sum += f();
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    (best, sum)
+}
+
+/// A 5 minute ride at 1 kHz through the library: the FMU's own stepping code.
+fn library_ride(speed_m_per_s: f64) {
+    use railride::ride::RideDrive;
+    use railride::sim::Simulator;
+    use railride::track::{AxleOffsets, TrackQuality, TrackSource, TrackSpectrum};
+    let params = railride::VehicleParams::default();
+    let (best, sum) = best_of_5(|| {
+        let v = railride::Vehicle::new(&params).unwrap();
+        let axles = AxleOffsets::from_params(&params);
+        let spectrum = TrackSpectrum::ore_b176(TrackQuality::Low);
+        let source = TrackSource::random(spectrum, 1, &axles).unwrap();
+        let mut drive = RideDrive::new(axles, source);
+        let mut sim = Simulator::new(v, 0.15, 1e-3).unwrap();
+        drive.place(&mut sim, 0.0).unwrap();
+        sim.settle();
+        for _ in 0..300_000 {
+            drive
+                .step(&mut sim, speed_m_per_s, (0.0, 0.0), 1e-3)
+                .unwrap();
+        }
+        drive.comfort().unwrap()[0].n_mv()
+    });
+    println!(
+        "ride {:.0} km/h, library RideDrive + Simulator, random rail + comfort statistics, \
+         300,000 steps: {best:.4} s (best of 5, N_MV_C {:.3})",
+        speed_m_per_s * 3.6,
+        sum / 5.0
+    );
+}
+
 fn main() {
     library_only();
+    library_ride(200.0 / 3.6);
+    library_ride(300.0 / 3.6);
     let api = load();
     // SAFETY: see `logger`; both are C function pointers of the same size.
     let variadic: Logger = unsafe { std::mem::transmute::<FixedLogger, Logger>(logger) };
@@ -236,5 +286,56 @@ fn main() {
             start.elapsed().as_secs_f64() / m as f64 * 1e6
         );
         (api.free)(c);
+
+        // the ride through the C ABI
+        let source = table()
+            .iter()
+            .find(|v| v.binding == Binding::TrackSource)
+            .unwrap()
+            .vr;
+        let speed = vr_of(Binding::Speed);
+        let read: Vec<u32> = table()
+            .iter()
+            .filter(|v| {
+                matches!(v.binding, Binding::Comfort(..)) || v.name.starts_with("comfort.aw_")
+            })
+            .map(|v| v.vr)
+            .collect();
+        assert_eq!(read.len(), 12);
+        assert_eq!(table()[read[4] as usize].name, "comfort.N_MV_C");
+        let mut r = vec![0.0; read.len()];
+        for kmh in [200.0, 300.0] {
+            let v: f64 = kmh / 3.6;
+            let (best, sum) = best_of_5(|| {
+                let c = (api.instantiate)(
+                    c"bench".as_ptr(),
+                    1,
+                    guid.as_ptr(),
+                    c"".as_ptr(),
+                    &callbacks,
+                    0,
+                    0,
+                );
+                assert!(!c.is_null());
+                assert_eq!((api.set_integer)(c, &source, 1, &4), 0);
+                assert_eq!((api.set_real)(c, &speed, 1, &v), 0);
+                assert_eq!((api.enter)(c), 0);
+                assert_eq!((api.exit)(c), 0);
+                let mut t = 0.0;
+                for _ in 0..300_000 {
+                    (api.do_step)(c, t, h, 1);
+                    (api.get_real)(c, read.as_ptr(), read.len(), r.as_mut_ptr());
+                    t += h;
+                }
+                (api.free)(c);
+                r[4]
+            });
+            println!(
+                "ride {kmh:.0} km/h through the C ABI (instantiate, track.source = random, \
+                 300,000 x fmi2DoStep + fmi2GetReal of 12 comfort outputs): {best:.4} s \
+                 (best of 5, N_MV_C {:.3})",
+                sum / 5.0
+            );
+        }
     }
 }

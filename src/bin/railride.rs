@@ -13,6 +13,7 @@ use railride::error::Range;
 use railride::model::modes::modes;
 use railride::report::ride::FrequencyDomain;
 use railride::report::{self, StagedOutput};
+use railride::ride::run::{RIDE_DURATION_S, RIDE_SPEED_KMH, RIDE_STEP_S};
 use railride::ride::{RideConfig, run_ride};
 use railride::study::{self, Grid, StudyConfig};
 use railride::track::{TrackQuality, TrackSpectrum};
@@ -100,7 +101,7 @@ enum Command {
     /// ride.csv and SVG figures.
     Ride {
         /// Running speed [km/h].
-        #[arg(long, value_name = "V", value_parser = parse_speed, allow_negative_numbers = true)]
+        #[arg(long, value_name = "V", value_parser = parse_ride_speed, allow_negative_numbers = true)]
         speed_kmh: f64,
         /// Secondary vertical damping ratio zeta_c.
         #[arg(long, value_name = "Z", value_parser = parse_zeta, allow_negative_numbers = true)]
@@ -112,17 +113,19 @@ enum Command {
             long,
             value_name = "S",
             default_value_t = 300.0,
+            value_parser = parse_duration,
             allow_negative_numbers = true
         )]
         duration: f64,
         /// Seed of the random rail.
-        #[arg(long, value_name = "S", default_value_t = 1)]
+        #[arg(long, value_name = "SEED", default_value_t = 1)]
         seed: u64,
         /// Time step [s].
         #[arg(
             long,
             value_name = "H",
             default_value_t = 0.001,
+            value_parser = parse_step,
             allow_negative_numbers = true
         )]
         step: f64,
@@ -167,6 +170,21 @@ fn parse_zeta(s: &str) -> Result<f64, String> {
 fn parse_speed(s: &str) -> Result<f64, String> {
     let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
     Error::check("speed [km/h]", v, Range::positive()).map_err(|e| e.to_string())
+}
+
+fn parse_ride_speed(s: &str) -> Result<f64, String> {
+    let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    Error::check("speed [km/h]", v, RIDE_SPEED_KMH).map_err(|e| e.to_string())
+}
+
+fn parse_duration(s: &str) -> Result<f64, String> {
+    let d: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    Error::check("ride duration [s]", d, RIDE_DURATION_S).map_err(|e| e.to_string())
+}
+
+fn parse_step(s: &str) -> Result<f64, String> {
+    let h: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    Error::check("time step [s]", h, RIDE_STEP_S).map_err(|e| e.to_string())
 }
 
 fn parse_speed_range(s: &str) -> Result<(f64, f64), String> {

@@ -113,7 +113,9 @@ impl RideDrive {
     }
 
     /// One step of `step_s` at `speed_m_per_s` (>= 0). `leading` is the profile
-    /// source's (`track.eta` [m], its rate [m/s]); other sources ignore it.
+    /// source's (`track.eta` [m], its rate [m/s]); other sources ignore it. With the
+    /// harmonic and random sources the simulator's axle inputs must be the rail under
+    /// the axles ([`Self::place`] before the first step; every step leaves them so).
     pub fn step(
         &mut self,
         sim: &mut Simulator,
@@ -156,14 +158,14 @@ impl RideDrive {
                 }
             }
             source => {
-                let h0 = source
-                    .axle_inputs(&self.axles, x0, speed_m_per_s, [0.0; 4])?
-                    .heights_m;
+                // the heights at x0 are the simulator's inputs: `place` put them there
+                // and every step lands on the rail at its end
+                let u = sim.inputs().linear;
+                let h0 = [u[0], u[1], u[2], u[3]];
                 let h1 = source
-                    .axle_inputs(&self.axles, x1, speed_m_per_s, [0.0; 4])?
-                    .heights_m;
+                    .rail_heights_m(&self.axles, x1)?
+                    .expect("an internal rail");
                 for j in 0..4 {
-                    sim.set_linear_input(j, h0[j]);
                     sim.set_linear_rate(j, (h1[j] - h0[j]) / step_s);
                 }
                 sim.step(step_s)?;

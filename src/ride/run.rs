@@ -19,6 +19,31 @@ use crate::ride::welch::{Psd, Welch};
 use crate::sim::{Output, Simulator};
 use crate::track::{AxleOffsets, TrackSource, TrackSpectrum};
 
+/// Allowed ride durations [s]: at least one 5 s block, at most a day.
+pub const RIDE_DURATION_S: Range = Range {
+    min: 5.0,
+    max: 86_400.0,
+    min_inclusive: true,
+    max_inclusive: true,
+    description: None,
+};
+/// Allowed steps [s].
+pub const RIDE_STEP_S: Range = Range {
+    min: 1e-5,
+    max: 0.01,
+    min_inclusive: true,
+    max_inclusive: true,
+    description: None,
+};
+/// Allowed speeds [km/h] (the FMU's vehicle.speed range, below 150 m/s).
+pub const RIDE_SPEED_KMH: Range = Range {
+    min: 0.0,
+    max: 540.0,
+    min_inclusive: false,
+    max_inclusive: false,
+    description: None,
+};
+
 /// What to ride.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RideConfig {
@@ -38,7 +63,7 @@ pub struct RideConfig {
     pub settle_s: f64,
     /// Keep every n-th step in the time history (0: keep none).
     pub record_every: usize,
-    /// Welch segment length [samples] (a power of two).
+    /// Welch segment length [samples] (a power of two; halved until it fits the ride).
     pub welch_segment: usize,
 }
 
@@ -106,21 +131,9 @@ fn steps_for(what: &str, duration_s: f64, step_s: f64) -> Result<u64, Error> {
 
 /// Rides `params`' coach as `config` says.
 pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResult, Error> {
-    Error::check(
-        "ride duration [s]",
-        config.duration_s,
-        Range::closed(5.0, 86_400.0).describe("at least one 5 s block, at most a day"),
-    )?;
-    Error::check(
-        "speed [m/s]",
-        config.speed_m_per_s,
-        Range::open(0.0, 150.0).describe("positive and below 150 m/s (540 km/h)"),
-    )?;
-    Error::check(
-        "step [s]",
-        config.step_s,
-        Range::closed(1e-5, 0.01).describe("between 10 us and 10 ms"),
-    )?;
+    Error::check("ride duration [s]", config.duration_s, RIDE_DURATION_S)?;
+    Error::check("speed [km/h]", config.speed_m_per_s * 3.6, RIDE_SPEED_KMH)?;
+    Error::check("time step [s]", config.step_s, RIDE_STEP_S)?;
     let vehicle = Vehicle::new(params)?;
     let axles = AxleOffsets::from_params(params);
     let source = TrackSource::random(config.spectrum, config.seed, &axles)?;
@@ -134,7 +147,12 @@ pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResul
     }
     drive.reset_comfort();
     let n = steps_for("ride steps", config.duration_s, h)?;
-    let new_welch = || Welch::new(h, config.welch_segment);
+    // a short ride gets shorter segments (at least one must complete)
+    let mut segment = config.welch_segment.max(8);
+    while segment as u64 > n && segment > 8 {
+        segment /= 2;
+    }
+    let new_welch = || Welch::new(h, segment);
     let mut aw_welch = [new_welch()?, new_welch()?, new_welch()?];
     let mut acc_welch = [new_welch()?, new_welch()?, new_welch()?];
     let (mut acc_sq, mut aw_sq) = ([0.0; 3], [0.0; 3]);

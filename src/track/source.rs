@@ -248,6 +248,27 @@ impl TrackSource {
         })
     }
 
+    /// The heights [m] of the internal rails (harmonic, random) under the four axles with
+    /// the centre at `centre_distance_m`, without rates: the stepping's fast path.
+    /// `None` for the sources fed from outside (axles, profile).
+    pub fn rail_heights_m(
+        &mut self,
+        axles: &AxleOffsets,
+        centre_distance_m: f64,
+    ) -> Result<Option<[f64; 4]>, Error> {
+        let at = axles.axle_distances_m(centre_distance_m);
+        Ok(match self {
+            Self::Harmonic(h) => Some(at.map(|x| h.height_at(x))),
+            Self::Random(r) => Some([
+                r.height_at(at[0])?,
+                r.height_at(at[1])?,
+                r.height_at(at[2])?,
+                r.height_at(at[3])?,
+            ]),
+            Self::Axles | Self::Profile(_) => None,
+        })
+    }
+
     /// Bit-exact snapshot of the source and its state.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut w = ByteWriter::new(SNAPSHOT_TAG);
