@@ -290,3 +290,52 @@ fn harmonic_source_starts_at_rest_on_the_rail_and_the_same_seed_is_the_same_rail
     run(&mut other, 2000, 1e-3);
     assert_ne!(all_outputs(&mut other), runs[0]);
 }
+
+/// The random rail is generated along the distance, so the communication step only
+/// changes how the vehicle samples it (the chord of the rail over each step, a PSD factor
+/// of about sinc^4(omega h / 2)): over 20 s at 300 km/h, the weighted accelerations with
+/// h = 2 ms and 0.5 ms differ from those with 1 ms at the common instants by a small
+/// fraction of their rms, and the rail under the axles is the same at every instant.
+/// Bound: the amplitude factor 1 - sinc^2(pi f h) at 20 Hz is 2.6e-3 for h = 2 ms, and
+/// the weighted PSD above 20 Hz is below 1e-4 of its peak, so 3e-3 of the rms covers it.
+/// Measured (seed 5): 7.6e-4 (2 ms) and 1.5e-4 (0.5 ms) at C, 6.5e-4 / 1.5e-4 at B1,
+/// 5.9e-4 / 1.3e-4 at B2; the applied heights agree to 6e-11 (distance rounding).
+#[test]
+fn random_rail_results_do_not_depend_on_the_communication_step() {
+    let v = 300.0 / 3.6;
+    let run = |h: f64| -> Vec<[f64; 4]> {
+        let mut m = instance(4, 5, &[("vehicle.speed", v)]);
+        let per = (4e-3 / h).round() as usize;
+        let mut out = Vec::new();
+        for k in 0..(20.0 / h).round() as usize {
+            let t = m.time_s();
+            m.do_step(t, h).unwrap();
+            if (k + 1) % per == 0 {
+                out.push([
+                    get(&mut m, "comfort.aw_C"),
+                    get(&mut m, "comfort.aw_B1"),
+                    get(&mut m, "comfort.aw_B2"),
+                    get(&mut m, "track.eta_applied_1"),
+                ]);
+            }
+        }
+        out
+    };
+    let reference = run(1e-3);
+    for h in [2e-3, 5e-4] {
+        let other = run(h);
+        assert_eq!(other.len(), reference.len());
+        for i in 0..4 {
+            let (mut diff, mut norm) = (0.0, 0.0);
+            for (a, b) in reference.iter().zip(&other) {
+                diff += (a[i] - b[i]).powi(2);
+                norm += a[i] * a[i];
+            }
+            let rel = (diff / norm).sqrt();
+            println!("h = {h}: signal {i}: relative rms difference {rel:.2e}");
+            // the rail itself: the same up to the rounding of the summed distance
+            let bound = if i == 3 { 1e-9 } else { 3e-3 };
+            assert!(rel < bound, "h = {h}, signal {i}: {rel:e}");
+        }
+    }
+}

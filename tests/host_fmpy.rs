@@ -32,6 +32,17 @@ fn run_fmpy(
     step: f64,
     ramps: bool,
 ) -> (Vec<String>, Vec<Vec<f64>>) {
+    run_fmpy_mode(name, t, eta, step, if ramps { "ramps" } else { "simulate" })
+}
+
+/// As [`run_fmpy`] with any MODE of tests/python/host_fmpy.py.
+fn run_fmpy_mode(
+    name: &str,
+    t: &[f64],
+    eta: &[[f64; 4]],
+    step: f64,
+    mode: &str,
+) -> (Vec<String>, Vec<Vec<f64>>) {
     let dir = scratch(name);
     let (input, output) = (dir.join("input.csv"), dir.join("output.csv"));
     write_inputs(&input, t, eta);
@@ -43,7 +54,7 @@ fn run_fmpy(
         .arg(&output)
         .arg(format!("{:e}", t[t.len() - 1]))
         .arg(format!("{step:e}"))
-        .arg(if ramps { "ramps" } else { "simulate" })
+        .arg(mode)
         .output()
         .expect("RAILRIDE_PYTHON runs");
     assert!(
@@ -229,4 +240,54 @@ fn fmpy_slave_with_input_derivatives_matches_the_library() {
         worst < 1e-9,
         "largest difference relative to the signal range: {worst}"
     );
+}
+
+/// fmpy with `track.source = random` (an enumeration start value, so through
+/// fmi2SetInteger), a seed and a speed, and no inputs at all: every output at every
+/// communication point equals the library's RideDrive + Simulator on the same rail
+/// (fmpy's communication points are k h, so its steps can differ from h in the last
+/// bits: 1e-9 of each output's peak), and the comfort statistics are those of the
+/// library's ComfortStatistics.
+#[test]
+fn random_track_in_fmpy_equals_the_library_ride() {
+    use railride::ride::RideDrive;
+    use railride::track::{AxleOffsets, TrackQuality, TrackSource, TrackSpectrum};
+    let (h, stop, seed, speed) = (1e-3, 12.0, 9u64, 250.0 / 3.6);
+    let (names, rows) = run_fmpy_mode(
+        "random",
+        &[0.0, stop],
+        &[[0.0; 4]; 2],
+        h,
+        &format!("random:{seed}:{speed:e}"),
+    );
+    let params = railride::VehicleParams::default();
+    let axles = AxleOffsets::from_params(&params);
+    let source =
+        TrackSource::random(TrackSpectrum::ore_b176(TrackQuality::Low), seed, &axles).unwrap();
+    let mut drive = RideDrive::new(axles, source);
+    let mut sim = Simulator::new(vehicle(), ZETA, h).unwrap();
+    drive.place(&mut sim, 0.0).unwrap();
+    sim.settle();
+    let col = |n: &str| names.iter().position(|c| c == n).unwrap();
+    let aw = col("comfort.aw_B1");
+    let acc = col("carbody.acc_C");
+    let applied = col("track.eta_applied_4");
+    let n_gauss = col("comfort.N_gauss_B2");
+    let n_mv = col("comfort.N_MV_C");
+    let peak = rows.iter().fold(0.0f64, |m, r| m.max(r[aw].abs()));
+    assert!(peak > 1e-3, "the rail moves the coach: {peak}");
+    for row in rows.iter().skip(1) {
+        drive.step(&mut sim, speed, (0.0, 0.0), h).unwrap();
+        let y = *sim.outputs();
+        let b1 = Output::WeightedAcceleration(railride::Point::B1).index();
+        let c = Output::CarbodyAcceleration(railride::Point::C).index();
+        assert!((row[aw] - y[b1]).abs() <= 1e-9 * peak, "t = {}", row[0]);
+        assert!((row[acc] - y[c]).abs() <= 1e-8 * peak, "t = {}", row[0]);
+        assert!((row[applied] - sim.inputs().linear[3]).abs() <= 1e-12);
+    }
+    let stats = drive.comfort().unwrap();
+    let last = rows.last().unwrap();
+    assert!((last[n_gauss] / stats[2].n_gauss() - 1.0).abs() < 1e-8);
+    assert!((last[n_mv] / stats[0].n_mv() - 1.0).abs() < 1e-8);
+    assert_eq!(stats[0].completed_blocks(), 2);
 }

@@ -17,14 +17,21 @@
 //!   1 - sqrt(int PSD * factor / int PSD), is computed from the library's PSD and added
 //!   (below 0.2 % for every case: the acceleration PSD lives below 20 Hz).
 //!
-//! Measured on seed 2026 (see the assertion messages, `--nocapture` prints them all):
-//! the relative errors are within +/- 2 sigma of the statistical spread; the largest
-//! was recorded in the report of this change.
+//! Measured on seed 2026 (`--nocapture` prints every line): tolerances 4.9-13.6 %; errors
+//! - comfort.aw C/B1/B2: 80 km/h +0.71/+0.01/-0.29 %, 200 km/h -0.95/-0.63/-1.57 %,
+//!   300 km/h +0.28/-1.03/-0.07 %;
+//! - carbody.acc C/B1/B2: 80 km/h -2.20/-0.99/-1.40 %, 200 km/h -2.34/-0.49/-1.76 %,
+//!   300 km/h +2.61/-2.70/+0.00 %;
+//!
+//! all within 1.5 statistical sigma (largest |error| / rel_std: 1.49, carbody.acc_C at
+//! 200 km/h); the computed interpolation bias is at most 0.03 %.
 //!
 //! Harmonic rail: the FMU with `track.source = harmonic` reproduces amplitude x
 //! |sum_j H_j e^(i omega d_j / V)| x |W_ab| ([`frf::acceleration_response`],
 //! [`w_ab`]) at three wavelength/speed pairs (0.9-10 Hz) to 0.1 %, the chord of the
-//! step (sinc^2(omega h / 2), below 3.6e-4 at 10.4 Hz) included in that bound.
+//! step (sinc^2(omega h / 2), 3.6e-4 at 10.4 Hz) included in that bound. Measured:
+//! -0.0003 % (100 km/h, 30 m), -0.0025 % (200 km/h, 20 m), -0.036 % (300 km/h, 8 m), at
+//! all three points, i.e. the chord factor.
 
 // Loops over the points index several arrays at once.
 #![allow(clippy::needless_range_loop)]

@@ -4,6 +4,9 @@ usage: host_fmpy.py FMU INPUT_CSV OUTPUT_CSV STOP_TIME STEP_SIZE MODE
 
 MODE "simulate": fmpy.simulate_fmu, inputs held over each step (fmpy 0.3.32's
 set_input_derivatives assumes 9 continuous inputs, so it cannot be used here).
+MODE "random:SEED:SPEED": fmpy.simulate_fmu with track.source = random (set through
+fmi2SetInteger as an enumeration start value), track.seed = SEED, vehicle.speed = SPEED
+[m/s], and no inputs (INPUT_CSV is ignored).
 MODE "ramps": fmpy's FMU2Slave driven step by step with fmi2SetRealInputDerivatives set
 to the slope of the input table over the coming step (linear interpolation).
 
@@ -52,6 +55,19 @@ def main():
     for i, n in enumerate(names):
         signals[n] = data[:, i]
     columns = ["time"] + outputs
+    if mode.startswith("random:"):
+        _, seed, speed = mode.split(":")
+        result = simulate_fmu(
+            fmu,
+            stop_time=float(stop_time),
+            output_interval=float(step),
+            start_values={"track.source": 4, "track.seed": int(seed), "vehicle.speed": float(speed)},
+            output=outputs,
+            validate=True,
+        )
+        table = np.column_stack([result[c] for c in columns])
+        np.savetxt(output_csv, table, delimiter=",", header=",".join(columns), comments="", fmt="%.17g")
+        return
     if mode == "ramps":
         table = ramps(fmu, md, names, data, outputs, float(step))
         np.savetxt(output_csv, table, delimiter=",", header=",".join(columns), comments="", fmt="%.17g")
