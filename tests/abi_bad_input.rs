@@ -17,7 +17,7 @@ mod common;
 
 use common::abi::*;
 use railride::fmi2::machine::{Function, State};
-use railride::fmi2::variables::{Causality, Variability, Variable, table};
+use railride::fmi2::variables::{Causality, VarType, Variability, Variable, table};
 use std::ffi::{CString, c_char, c_int, c_uint, c_void};
 
 /// Where in the run a bad call comes.
@@ -36,7 +36,11 @@ const STEPS: usize = 150;
 const H: f64 = 1e-3;
 
 fn all_vrs() -> Vec<u32> {
-    table().iter().map(|v| v.vr).collect()
+    table()
+        .iter()
+        .filter(|v| v.var_type == railride::fmi2::variables::VarType::Real)
+        .map(|v| v.vr)
+        .collect()
 }
 
 fn of(c: Causality) -> Vec<u32> {
@@ -210,6 +214,20 @@ fn value_cases(out: &mut Vec<Case>) {
     let vars = table();
     let eta_1 = of(Causality::Input)[0];
     for var in &vars {
+        if var.var_type != VarType::Real {
+            for at in [At::Instantiated, At::Init] {
+                out.push(case(
+                    format!("fmi2SetReal of {:?} {}", var.var_type, var.name),
+                    at,
+                    format!(
+                        "{} (value reference {}) is an {:?} variable",
+                        var.name, var.vr, var.var_type
+                    ),
+                    set_real(vec![var.vr], vec![1.0]),
+                ));
+            }
+            continue;
+        }
         match var.causality {
             Causality::Output => {
                 for at in [At::Instantiated, At::Init, At::Stepping] {
@@ -222,7 +240,9 @@ fn value_cases(out: &mut Vec<Case>) {
                 }
             }
             _ => {
-                let range = var.range.clone().unwrap();
+                let Some(range) = var.range.clone() else {
+                    continue;
+                };
                 let ats: &[At] = if var.variability == Variability::Fixed {
                     &[At::Instantiated, At::Init]
                 } else {
@@ -376,10 +396,18 @@ fn reference_cases(out: &mut Vec<Case>) {
             }),
         ];
         for (f, kind, g) in typed {
+            let expect = if !f.contains("Integer") {
+                format!("value reference {vr} is not {kind} variable")
+            } else if vr < n {
+                // Integer variables exist; this one is a Real
+                format!("(value reference {vr}) is a Real variable")
+            } else {
+                format!("unknown value reference {vr}")
+            };
             out.push(case(
                 format!("{f} of {vr}"),
                 At::Stepping,
-                format!("value reference {vr} is not {kind} variable"),
+                expect,
                 Box::new(move |i| g(i, vr)),
             ));
         }

@@ -14,7 +14,11 @@ use railride::fmi2::variables::table;
 use std::ffi::c_char;
 
 fn all_vrs() -> Vec<u32> {
-    table().iter().map(|v| v.vr).collect()
+    table()
+        .iter()
+        .filter(|v| v.var_type == railride::fmi2::variables::VarType::Real)
+        .map(|v| v.vr)
+        .collect()
 }
 
 /// Every variable after each of `n` steps from step `k0` with a harmonic track.

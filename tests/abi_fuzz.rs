@@ -196,7 +196,11 @@ struct Tables {
 impl Tables {
     fn new() -> Self {
         let vars = table();
-        let all = vars.iter().map(|v| v.vr).collect();
+        let all = vars
+            .iter()
+            .filter(|v| v.var_type == railride::fmi2::variables::VarType::Real)
+            .map(|v| v.vr)
+            .collect();
         let of = |c| {
             vars.iter()
                 .filter(|v| v.causality == c)
@@ -238,7 +242,8 @@ impl Tables {
         vrs.iter().enumerate().all(|(i, vr)| {
             !vrs[..i].contains(vr)
                 && self.var(*vr).is_some_and(|v| {
-                    v.causality != Causality::Output
+                    v.var_type == railride::fmi2::variables::VarType::Real
+                        && v.causality != Causality::Output
                         && (before_init || v.variability != Variability::Fixed)
                         && v.range.as_ref().is_some_and(|r| r.contains(values[i]))
                 })

@@ -13,7 +13,11 @@ use railride::fmi2::variables::table;
 #[test]
 fn a_state_saved_before_exit_restores_to_the_same_start() {
     let (api, dir) = library();
-    let all: Vec<u32> = table().iter().map(|v| v.vr).collect();
+    let all: Vec<u32> = table()
+        .iter()
+        .filter(|v| v.var_type == railride::fmi2::variables::VarType::Real)
+        .map(|v| v.vr)
+        .collect();
     let eta: Vec<u32> = (0..4)
         .map(|j| vr(railride::fmi2::variables::Binding::Linear(j)))
         .collect();

@@ -71,7 +71,11 @@ fn step(r: &mut Run, k: usize, all: &[u32], inputs: &[(u32, Binding)]) {
 fn sixty_four_instances_on_eight_threads_equal_running_them_one_after_another() {
     let (api, dir) = library();
     let vars = table();
-    let all: Vec<u32> = vars.iter().map(|v| v.vr).collect();
+    let all: Vec<u32> = vars
+        .iter()
+        .filter(|v| v.var_type == railride::fmi2::variables::VarType::Real)
+        .map(|v| v.vr)
+        .collect();
     let inputs: Vec<(u32, Binding)> = vars
         .iter()
         .filter(|v| {
