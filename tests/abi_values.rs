@@ -293,3 +293,53 @@ fn output_derivatives_match_differences_of_tiny_steps() {
     drop(i);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `track.source` and `track.seed` through fmi2SetInteger / fmi2GetInteger: values
+/// read back, out-of-range values and Reals through the Integer functions refused with a
+/// log line naming the variable, the random source then runs, and the fixed parameters
+/// are refused after initialization.
+#[test]
+fn integer_variables_through_the_c_abi() {
+    let (api, dir) = library();
+    // fmi2GetInteger is legal from initialization mode on (FMI 2.0 state table)
+    let i = Instance::in_state(&api, State::InitializationMode);
+    let (source, seed) = (vr(Binding::TrackSource), vr(Binding::Seed));
+    let vrs = [source, seed];
+    let mut got = [0; 2];
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        assert_eq!((api.get_integer)(i.c, vrs.as_ptr(), 2, got.as_mut_ptr()), 0);
+        assert_eq!(got, [1, 1]);
+        assert_eq!((api.set_integer)(i.c, &source, 1, &5), ERROR);
+        assert!(last_error(&i).contains("track.source"), "{}", last_error(&i));
+    }
+    drop(i);
+    let i = Instance::new(&api);
+    let real = vr_named("track.A");
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        assert_eq!((api.set_integer)(i.c, &real, 1, &1), ERROR);
+        assert!(last_error(&i).contains("fmi2SetReal"), "{}", last_error(&i));
+    }
+    drop(i);
+    let i = Instance::new(&api);
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        assert_eq!((api.set_integer)(i.c, vrs.as_ptr(), 2, [4, 77].as_ptr()), 0);
+        assert_eq!((api.enter)(i.c), 0);
+        assert_eq!((api.get_integer)(i.c, vrs.as_ptr(), 2, got.as_mut_ptr()), 0);
+        assert_eq!(got, [4, 77]);
+        assert_eq!((api.exit)(i.c), 0);
+        let applied = vr_named("track.eta_applied_1");
+        let mut h = 0.0;
+        for k in 0..100 {
+            assert_eq!((api.do_step)(i.c, k as f64 * 1e-3, 1e-3, 1), 0);
+        }
+        assert_eq!((api.get_real)(i.c, &applied, 1, &mut h), 0);
+        assert!(h != 0.0 && h.abs() < 0.05, "{h}");
+        assert_eq!((api.set_integer)(i.c, &seed, 1, &3), ERROR);
+        assert!(last_error(&i).contains("fixed parameter"), "{}", last_error(&i));
+    }
+    drop(i);
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -179,3 +179,35 @@ fn snapshot_restores_bit_for_bit() {
         assert!(ComfortStatistics::from_bytes(&saved[1..]).is_err());
     }
 }
+
+#[test]
+fn a_longer_step_counts_as_its_duration() {
+    // a_w held over 2h in one push equals two pushes of h (blocks and running rms)
+    let h = 1e-3;
+    let mut rng = Xoshiro256StarStar::seed_from_u64(17);
+    let values: Vec<f64> = (0..9000).map(|_| rng.normal_pair().0).collect();
+    let mut single = ComfortStatistics::new(h).unwrap();
+    let mut mixed = ComfortStatistics::new(h).unwrap();
+    for (i, &a) in values.iter().enumerate() {
+        single.push(a).unwrap();
+        single.push(a).unwrap();
+        if i % 3 == 0 {
+            mixed.push_for(a, 2.0 * h).unwrap();
+        } else {
+            mixed.push_for(a, h).unwrap();
+            mixed.push_for(a, h).unwrap();
+        }
+    }
+    assert_eq!(single.completed_blocks(), 3);
+    assert_eq!(mixed.completed_blocks(), 3);
+    for (a, b) in single.block_rms_sorted().iter().zip(mixed.block_rms_sorted()) {
+        assert!((a / b - 1.0).abs() < 1e-12, "{a} {b}");
+    }
+    assert!((single.running_rms() / mixed.running_rms() - 1.0).abs() < 1e-12);
+    assert!(mixed.push_for(1.0, 0.0).is_err());
+    // a restored copy continues identically
+    let mut copy = ComfortStatistics::from_bytes(&mixed.to_bytes()).unwrap();
+    copy.push_for(0.5, 3.0 * h).unwrap();
+    mixed.push_for(0.5, 3.0 * h).unwrap();
+    assert_eq!(copy, mixed);
+}
