@@ -311,7 +311,11 @@ fn integer_variables_through_the_c_abi() {
         assert_eq!((api.get_integer)(i.c, vrs.as_ptr(), 2, got.as_mut_ptr()), 0);
         assert_eq!(got, [1, 1]);
         assert_eq!((api.set_integer)(i.c, &source, 1, &5), ERROR);
-        assert!(last_error(&i).contains("track.source"), "{}", last_error(&i));
+        assert!(
+            last_error(&i).contains("track.source"),
+            "{}",
+            last_error(&i)
+        );
     }
     drop(i);
     let i = Instance::new(&api);
@@ -338,7 +342,11 @@ fn integer_variables_through_the_c_abi() {
         assert_eq!((api.get_real)(i.c, &applied, 1, &mut h), 0);
         assert!(h != 0.0 && h.abs() < 0.05, "{h}");
         assert_eq!((api.set_integer)(i.c, &seed, 1, &3), ERROR);
-        assert!(last_error(&i).contains("fixed parameter"), "{}", last_error(&i));
+        assert!(
+            last_error(&i).contains("fixed parameter"),
+            "{}",
+            last_error(&i)
+        );
     }
     drop(i);
     let _ = std::fs::remove_dir_all(dir);

@@ -200,7 +200,11 @@ fn a_longer_step_counts_as_its_duration() {
     }
     assert_eq!(single.completed_blocks(), 3);
     assert_eq!(mixed.completed_blocks(), 3);
-    for (a, b) in single.block_rms_sorted().iter().zip(mixed.block_rms_sorted()) {
+    for (a, b) in single
+        .block_rms_sorted()
+        .iter()
+        .zip(mixed.block_rms_sorted())
+    {
         assert!((a / b - 1.0).abs() < 1e-12, "{a} {b}");
     }
     assert!((single.running_rms() / mixed.running_rms() - 1.0).abs() < 1e-12);
