@@ -14,8 +14,12 @@ use railride::ride::ComfortStatistics;
 use railride::track::{AxleOffsets, RandomTrack, TrackQuality, TrackSpectrum};
 use railride::{Point, VehicleParams};
 
+/// Value reference by name (the table is built once: tests look names up every step).
 fn vr(name: &str) -> u32 {
-    table()
+    static TABLE: std::sync::OnceLock<Vec<railride::fmi2::variables::Variable>> =
+        std::sync::OnceLock::new();
+    TABLE
+        .get_or_init(table)
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("{name}"))
