@@ -170,6 +170,28 @@ pub struct AxleResponses {
 const ZETA_REFERENCE: f64 = 0.2;
 
 /// The comfort integrator of one vehicle on one frequency grid.
+///
+/// Build it once per vehicle (720 complex solves); every speed, damping ratio and track
+/// after that is cheap. Besides N_MV it gives the standard deviations of the weighted or
+/// raw accelerations and the statistical scatter of a finite time-domain record, the
+/// tolerance a time-domain ride is checked against:
+///
+/// ```
+/// use railride::comfort::{ComfortModel, Weighting};
+/// use railride::track::{TrackQuality, TrackSpectrum};
+/// use railride::{Point, Vehicle, VehicleParams};
+///
+/// let model = ComfortModel::standard(&Vehicle::new(&VehicleParams::default())?);
+/// let low = TrackSpectrum::ore_b176(TrackQuality::Low);
+/// let speed = 250.0 / 3.6; // m/s
+/// let [sigma_c, _, _] = model.sigmas(speed, 0.15, &low, Weighting::Wab);
+/// let [n_mv_c, _, _] = model.n_mv(speed, 0.15, &low);
+/// assert!((n_mv_c - railride::comfort::n_mv_from_sigma(sigma_c)).abs() < 1e-12);
+/// // the rms of a 60 s ride scatters by a few percent around sigma_c
+/// let rel = model.rms_relative_std(speed, 0.15, &low, Point::C, Weighting::Wab, 60.0);
+/// assert!(rel > 0.005 && rel < 0.1, "{rel}");
+/// # Ok::<(), railride::Error>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct ComfortModel {
     vehicle: Vehicle,

@@ -13,6 +13,8 @@ use railride::fmi2::variables::{
 use railride::sim::NU;
 use railride::sim::system::feedthrough;
 use railride::{Vehicle, VehicleParams};
+pub mod guide;
+pub mod markdown;
 pub mod xml;
 
 /// The workspace root (the railride crate).
@@ -291,7 +293,7 @@ first vertical bending) on two bogies (bounce, pitch), excited by the track irre
 under its four axles. The carbody accelerations at the centre C and above the bogie pivots
 B1 and B2 are weighted with the EN 12299 filter W<sub>ab</sub>; the rms of
 <code>comfort.aw_*</code> over 5 s blocks gives the comfort index N<sub>MV</sub>.</p>
-<h2>Stepping</h2>
+{guide}<h2>Stepping</h2>
 <p>The vehicle and the three filters are one linear system. Every communication step is
 exact for inputs held over the step and, when the master gives first derivatives of the
 inputs (<code>fmi2SetRealInputDerivatives</code>), for ramps. Discretisations are cached per
@@ -311,6 +313,7 @@ checksummed).</p>
 </body></html>
 "#,
         version = env!("CARGO_PKG_VERSION"),
+        guide = guide::quick_start_html(),
         tunable = tunable.join(", "),
         size = railride::fmi2::snapshot::SIZE,
         cats = LOG_CATEGORIES

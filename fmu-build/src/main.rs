@@ -7,8 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 use fmu_build::{
-    FMI2_FUNCTIONS, HEADER_PATH, MODEL_DESCRIPTION_PATH, documentation, header, model_description,
-    workspace_root, xml,
+    FMI2_FUNCTIONS, HEADER_PATH, MODEL_DESCRIPTION_PATH, documentation, header, markdown,
+    model_description, workspace_root, xml,
 };
 use railride::fmi2::MODEL_IDENTIFIER;
 use railride::fmi2::variables::{guid, table};
@@ -117,6 +117,24 @@ fn validate(fmu: &Path, expected: &[(String, Vec<u8>)]) -> Result<()> {
     Ok(())
 }
 
+/// Rewrites the README's generated variable table (when it differs).
+fn refresh_readme(root: &Path) -> Result<()> {
+    let path = root.join(markdown::README_PATH);
+    let readme = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let fresh = markdown::with_current_table(&readme).ok_or_else(|| {
+        format!(
+            "{} lacks the markers {} ... {}",
+            path.display(),
+            markdown::BEGIN,
+            markdown::END
+        )
+    })?;
+    if fresh != readme {
+        write(&path, &fresh)?;
+    }
+    Ok(())
+}
+
 fn run() -> Result<PathBuf> {
     let root = workspace_root();
     let lib = build_library(&root)?;
@@ -125,6 +143,7 @@ fn run() -> Result<PathBuf> {
     let doc = documentation();
     write(&root.join(MODEL_DESCRIPTION_PATH), &md)?;
     write(&root.join(HEADER_PATH), &h)?;
+    refresh_readme(&root)?;
     let files = vec![
         ("modelDescription.xml".to_string(), md.into_bytes()),
         (

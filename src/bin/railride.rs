@@ -11,6 +11,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use railride::comfort::ComfortModel;
 use railride::error::Range;
 use railride::model::modes::modes;
+use railride::report::track::{TrackColumns, TrackRecord, track_csv, write_track_csv};
 use railride::report::{self, StagedOutput};
 use railride::study::{self, Grid, StudyConfig};
 use railride::track::{TrackQuality, TrackSpectrum};
@@ -92,6 +93,37 @@ enum Command {
         /// Weights of C, B1, B2 in the weighted-sum compromise criterion.
         #[arg(long, value_name = "W_C,W_B1,W_B2", default_value = "1,1,1", value_parser = parse_weights, allow_hyphen_values = true)]
         weights: [f64; 3],
+    },
+    /// A random ORE B176 rail as the coach meets it at a constant speed, as CSV: time,
+    /// distance and the leading axle's height (or the four axle heights).
+    Track {
+        /// Running speed [km/h].
+        #[arg(long, value_name = "V", value_parser = parse_speed, allow_negative_numbers = true)]
+        speed_kmh: f64,
+        /// Length of the record [s].
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        duration: f64,
+        /// Time between samples [s].
+        #[arg(
+            long,
+            value_name = "H",
+            default_value_t = 1e-3,
+            allow_negative_numbers = true
+        )]
+        step: f64,
+        #[command(flatten)]
+        track: TrackArg,
+        /// Seed of the rail (the FMU's `track.seed` draws the same rail).
+        #[arg(long, value_name = "S", default_value_t = 1)]
+        seed: u64,
+        /// Write the four axle heights instead of the leading axle's.
+        #[arg(long)]
+        axles: bool,
+        /// Output CSV file (written complete or not at all).
+        #[arg(long, value_name = "FILE.csv")]
+        out: PathBuf,
+        #[command(flatten)]
+        params: ParamsArg,
     },
     /// Print the vehicle parameters as JSON (the defaults, or a checked --params file): a
     /// starting point for your own parameter file.
@@ -200,13 +232,13 @@ fn emit(text: &str) -> Result<(), Failure> {
 }
 
 /// A usage error found after parsing (a combination of arguments): clap's format and
-/// exit status 2, with the usage line of the study.
-fn usage_error(message: impl std::fmt::Display) -> ! {
+/// exit status 2, with the usage line of `subcommand`.
+fn usage_error(subcommand: &str, message: impl std::fmt::Display) -> ! {
     let mut command = Cli::command();
     command.build();
     command
-        .find_subcommand_mut("study")
-        .expect("the study subcommand exists")
+        .find_subcommand_mut(subcommand)
+        .expect("the subcommand exists")
         .error(ErrorKind::ValueValidation, message)
         .exit()
 }
@@ -270,6 +302,39 @@ fn run(command: Command) -> Result<(), Failure> {
             let vehicle = Vehicle::new(&load_params(&params)?)?;
             study(&vehicle, &config, &out)?;
         }
+        Command::Track {
+            speed_kmh,
+            duration,
+            step,
+            track,
+            seed,
+            axles,
+            out,
+            params,
+        } => {
+            let record = TrackRecord {
+                speed_m_per_s: speed_kmh / 3.6,
+                duration_s: duration,
+                step_s: step,
+                spectrum: TrackSpectrum::ore_b176(track.track),
+                seed,
+                columns: if axles {
+                    TrackColumns::Axles
+                } else {
+                    TrackColumns::Leading
+                },
+            };
+            if let Err(e) = record.validate() {
+                usage_error("track", e);
+            }
+            let csv = track_csv(&load_params(&params)?, &record)?;
+            let path = write_track_csv(&out, &csv)?;
+            emit(&format!(
+                "wrote {} samples to {}\n",
+                record.samples(),
+                path.display()
+            ))?;
+        }
         Command::Params { params } => emit(&(load_params(&params)?.to_json() + "\n"))?,
     }
     Ok(())
@@ -279,20 +344,23 @@ fn run(command: Command) -> Result<(), Failure> {
 fn check_study(config: &StudyConfig) {
     for zeta in [config.zetas.start, config.zetas.end] {
         if let Err(e) = ComfortModel::check_zeta(zeta) {
-            usage_error(format!("--zetas: {e}"));
+            usage_error("study", format!("--zetas: {e}"));
         }
     }
     if let Err(e) = config.validate() {
-        usage_error(e);
+        usage_error("study", e);
     }
     let points = config.speeds_kmh.len() * config.zetas.len();
     if points > MAX_GRID_POINTS {
-        usage_error(format!(
-            "the study grid has {} speeds x {} damping ratios = {points} points; \
+        usage_error(
+            "study",
+            format!(
+                "the study grid has {} speeds x {} damping ratios = {points} points; \
              at most {MAX_GRID_POINTS} are allowed",
-            config.speeds_kmh.len(),
-            config.zetas.len()
-        ));
+                config.speeds_kmh.len(),
+                config.zetas.len()
+            ),
+        );
     }
 }
 

@@ -297,6 +297,18 @@ impl VehicleParams {
     /// Reads and validates a JSON parameter file. Missing fields take the defaults, so a
     /// file may hold only what differs from the reference coach; unknown fields are an
     /// error (a typo must not silently fall back to a default).
+    ///
+    /// ```
+    /// use railride::VehicleParams;
+    ///
+    /// let heavier = VehicleParams::from_json(r#"{"carbody_mass_kg": 38000}"#)?;
+    /// assert_eq!(heavier.carbody_mass_kg, 38000.0);
+    /// assert_eq!(heavier.bogie_wheelbase_m, VehicleParams::default().bogie_wheelbase_m);
+    ///
+    /// let typo = VehicleParams::from_json(r#"{"carbody_mas_kg": 38000}"#).unwrap_err();
+    /// assert!(typo.to_string().contains("carbody_mas_kg"), "{typo}");
+    /// # Ok::<(), railride::Error>(())
+    /// ```
     pub fn from_json(text: &str) -> Result<Self, Error> {
         let value: serde_json::Value =
             serde_json::from_str(text).map_err(|e| Error::ParameterFile(e.to_string()))?;

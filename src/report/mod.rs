@@ -9,6 +9,7 @@
 pub mod figures;
 pub mod staging;
 pub mod tables;
+pub mod track;
 
 use std::fmt::{self, Write};
 use std::path::{Path, PathBuf};

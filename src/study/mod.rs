@@ -159,6 +159,31 @@ impl StudyResult {
 
 /// Runs the study. `progress(done, total)` is called as speeds are finished (from worker
 /// threads; it must be cheap and thread-safe).
+///
+/// ```
+/// use railride::comfort::ComfortModel;
+/// use railride::study::{self, Grid, StudyConfig};
+/// use railride::{Vehicle, VehicleParams};
+///
+/// let model = ComfortModel::standard(&Vehicle::new(&VehicleParams::default())?);
+/// let config = StudyConfig {
+///     speeds_kmh: Grid::new(100.0, 300.0, 100.0)?,
+///     zetas: Grid::new(0.05, 0.40, 0.05)?,
+///     compromise_range_kmh: (100.0, 300.0),
+///     ..StudyConfig::default()
+/// };
+/// let result = study::run(&model, &config, &|_done, _total| {})?;
+/// assert_eq!(result.speeds_kmh, [100.0, 200.0, 300.0]);
+/// // at 300 km/h each point's optimum is no worse than the best grid value
+/// for p in 0..3 {
+///     let grid_best = result.n_mv[2].iter().map(|z| z[p]).fold(f64::INFINITY, f64::min);
+///     assert!(result.optimum[2][p].n_mv_min <= grid_best + 1e-9);
+/// }
+/// // the compromise damping ratio lies inside the damping range
+/// let compromise = &result.compromises[0];
+/// assert!(compromise.zeta >= 0.05 && compromise.zeta <= 0.40);
+/// # Ok::<(), railride::Error>(())
+/// ```
 pub fn run(
     model: &ComfortModel,
     config: &StudyConfig,
