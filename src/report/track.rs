@@ -27,9 +27,9 @@ pub enum TrackColumns {
 pub struct TrackRecord {
     /// Running speed [m/s], > 0.
     pub speed_m_per_s: f64,
-    /// Length of the record [s], > 0.
+    /// Length of the record \[s\], > 0.
     pub duration_s: f64,
-    /// Time between samples [s], > 0 and at most the duration.
+    /// Time between samples \[s\], > 0 and at most the duration.
     pub step_s: f64,
     /// The rail's spectrum.
     pub spectrum: TrackSpectrum,

@@ -32,7 +32,7 @@ const SNAPSHOT_TAG: &[u8; 4] = b"RPD1";
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProfileDelay {
     history_m: f64,
-    /// (distance [m], height [m]), distances strictly increasing.
+    /// (distance \[m\], height \[m\]), distances strictly increasing.
     points: VecDeque<(f64, f64)>,
     dropped: bool,
 }
@@ -49,7 +49,7 @@ impl ProfileDelay {
         })
     }
 
-    /// The kept history [m].
+    /// The kept history \[m\].
     pub fn history_m(&self) -> f64 {
         self.history_m
     }
@@ -64,12 +64,12 @@ impl ProfileDelay {
         self.points.is_empty()
     }
 
-    /// Distance [m] of the newest point.
+    /// Distance \[m\] of the newest point.
     pub fn newest_distance_m(&self) -> Option<f64> {
         self.points.back().map(|p| p.0)
     }
 
-    /// Records the leading axle's height [m] at its distance [m] along the track.
+    /// Records the leading axle's height \[m\] at its distance \[m\] along the track.
     pub fn record(&mut self, distance_m: f64, height_m: f64) -> Result<(), Error> {
         Error::check(
             "profile height eta [m]",
@@ -98,12 +98,12 @@ impl ProfileDelay {
         Ok(())
     }
 
-    /// Height [m] of the recorded rail at `distance_m`.
+    /// Height \[m\] of the recorded rail at `distance_m`.
     pub fn height_at(&self, distance_m: f64) -> Result<f64, Error> {
         Ok(self.height_and_slope_at(distance_m)?.0)
     }
 
-    /// Height [m] and slope d eta / ds [m/m] at `distance_m`. The slope is that of the
+    /// Height \[m\] and slope d eta / ds \[m/m\] at `distance_m`. The slope is that of the
     /// segment [s_k, s_k+1) holding the distance, 0 where a value is held.
     pub fn height_and_slope_at(&self, distance_m: f64) -> Result<(f64, f64), Error> {
         Error::check(

@@ -14,8 +14,8 @@ pub struct HarmonicTrack {
 }
 
 impl HarmonicTrack {
-    /// Amplitude eta_0 [m] (any finite value; negative flips the phase) and wavelength
-    /// Lambda [m] (positive).
+    /// Amplitude eta_0 \[m\] (any finite value; negative flips the phase) and wavelength
+    /// Lambda \[m\] (positive).
     pub fn new(amplitude_m: f64, wavelength_m: f64) -> Result<Self, Error> {
         Error::check(
             "harmonic track amplitude [m]",
@@ -33,12 +33,12 @@ impl HarmonicTrack {
         })
     }
 
-    /// eta_0 [m].
+    /// eta_0 \[m\].
     pub fn amplitude_m(&self) -> f64 {
         self.amplitude_m
     }
 
-    /// Lambda [m].
+    /// Lambda \[m\].
     pub fn wavelength_m(&self) -> f64 {
         self.wavelength_m
     }
@@ -59,12 +59,12 @@ impl HarmonicTrack {
         std::f64::consts::TAU * distance_m.rem_euclid(self.wavelength_m) / self.wavelength_m
     }
 
-    /// eta(s) [m].
+    /// eta(s) \[m\].
     pub fn height_at(&self, distance_m: f64) -> f64 {
         self.amplitude_m * libm::cos(self.phase(distance_m))
     }
 
-    /// d eta / ds [m/m].
+    /// d eta / ds \[m/m\].
     pub fn slope_at(&self, distance_m: f64) -> f64 {
         -self.amplitude_m * self.wavenumber_rad_per_m() * libm::sin(self.phase(distance_m))
     }

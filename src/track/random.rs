@@ -35,13 +35,13 @@ use super::rng::Xoshiro256StarStar;
 use crate::error::{Error, Range};
 use crate::snapshot::{ByteReader, ByteWriter};
 
-/// Distance [m] of the first grid point. The rail begins 100 m behind the origin so that
+/// Distance \[m\] of the first grid point. The rail begins 100 m behind the origin so that
 /// every axle of a vehicle up to 200 m long is on the rail while its centre is at a
 /// distance >= 0; the grid does not depend on the vehicle, so one seed is one rail.
 pub const RAIL_START_M: f64 = -100.0;
-/// Default grid spacing [m]; see the module documentation for why.
+/// Default grid spacing \[m\]; see the module documentation for why.
 pub const DEFAULT_SPACING_M: f64 = 0.025;
-/// Default length of rail [m] kept behind the furthest point generated: the coach's
+/// Default length of rail \[m\] kept behind the furthest point generated: the coach's
 /// axles span 21.56 m and its body 26 m, so 64 m leaves room for long steps.
 pub const DEFAULT_HISTORY_M: f64 = 64.0;
 
@@ -54,7 +54,7 @@ pub struct Discretisation {
     pub transition: [[f64; 2]; 2],
     /// Q, the covariance of the state increment noise, row-major [m^2 scale].
     pub noise_covariance: [[f64; 2]; 2],
-    /// P, the stationary covariance of the state (P[1][1] is the rail variance [m^2]).
+    /// P, the stationary covariance of the state (P\[1\]\[1\] is the rail variance [m^2]).
     pub stationary_covariance: [[f64; 2]; 2],
 }
 
@@ -123,7 +123,7 @@ pub struct RandomTrack {
     /// Filter state at grid point `newest_index`.
     state: [f64; 2],
     newest_index: u64,
-    /// Heights [m] of grid point k at `ring[k % ring.len()]`.
+    /// Heights \[m\] of grid point k at `ring[k % ring.len()]`.
     ring: Vec<f64>,
 }
 
@@ -207,17 +207,17 @@ impl RandomTrack {
         self.seed
     }
 
-    /// Grid spacing [m].
+    /// Grid spacing \[m\].
     pub fn spacing_m(&self) -> f64 {
         self.spacing_m
     }
 
-    /// Distance [m] of grid point `index`.
+    /// Distance \[m\] of grid point `index`.
     pub fn grid_distance_m(&self, index: u64) -> f64 {
         RAIL_START_M + index as f64 * self.spacing_m
     }
 
-    /// The smallest distance [m] that can still be queried: the rail start, or the
+    /// The smallest distance \[m\] that can still be queried: the rail start, or the
     /// history behind the furthest grid point generated so far.
     pub fn oldest_distance_m(&self) -> f64 {
         let cap = self.ring.len() as u64;
@@ -271,7 +271,7 @@ impl RandomTrack {
         self.ring[(index % self.ring.len() as u64) as usize]
     }
 
-    /// Rail height [m] at `distance_m`, linear between grid points.
+    /// Rail height \[m\] at `distance_m`, linear between grid points.
     ///
     /// Errors for a distance before [`RAIL_START_M`] or older than the kept history
     /// ([`Self::oldest_distance_m`]); queries ahead of the generated rail extend it, at
@@ -280,7 +280,7 @@ impl RandomTrack {
         Ok(self.height_and_slope_at(distance_m)?.0)
     }
 
-    /// Rail height [m] and slope d eta / ds [m/m] at `distance_m`. The slope is that of
+    /// Rail height \[m\] and slope d eta / ds \[m/m\] at `distance_m`. The slope is that of
     /// the grid cell containing the distance (cells are [s_k, s_k+1)), so a first-order
     /// hold in the FMU reproduces the interpolated rail within a cell.
     pub fn height_and_slope_at(&mut self, distance_m: f64) -> Result<(f64, f64), Error> {

@@ -20,11 +20,11 @@ use crate::model::params::VehicleParams;
 use crate::snapshot::{ByteReader, ByteWriter};
 
 const SNAPSHOT_TAG: &[u8; 4] = b"RTS1";
-/// Rail kept behind the rear axle [m], so that a query at the start of a step can follow
+/// Rail kept behind the rear axle \[m\], so that a query at the start of a step can follow
 /// a record at its end: covers steps of up to 64 m (0.77 s at 300 km/h).
 pub const STEP_MARGIN_M: f64 = 64.0;
 
-/// Distances of the axles ahead of the carbody centre [m], axle 1 first.
+/// Distances of the axles ahead of the carbody centre \[m\], axle 1 first.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxleOffsets {
     offsets_m: [f64; 4],
@@ -56,22 +56,22 @@ impl AxleOffsets {
         Ok(Self { offsets_m })
     }
 
-    /// d_j [m].
+    /// d_j \[m\].
     pub fn offsets_m(&self) -> [f64; 4] {
         self.offsets_m
     }
 
-    /// d_1 - d_4 [m], how far the rear axle trails the leading one.
+    /// d_1 - d_4 \[m\], how far the rear axle trails the leading one.
     pub fn spread_m(&self) -> f64 {
         self.offsets_m[0] - self.offsets_m[3]
     }
 
-    /// tau_j = d_j / V [s], the spec's time shifts at speed V.
+    /// tau_j = d_j / V \[s\], the spec's time shifts at speed V.
     pub fn time_shifts_s(&self, speed_m_per_s: f64) -> [f64; 4] {
         self.offsets_m.map(|d| d / speed_m_per_s)
     }
 
-    /// Track distances [m] of the four axles with the centre at `centre_distance_m`.
+    /// Track distances \[m\] of the four axles with the centre at `centre_distance_m`.
     pub fn axle_distances_m(&self, centre_distance_m: f64) -> [f64; 4] {
         self.offsets_m.map(|d| centre_distance_m + d)
     }
@@ -123,7 +123,7 @@ impl std::str::FromStr for TrackSourceKind {
 /// Heights of the four axles and, where the source knows them, their time rates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxleInputs {
-    /// eta_j [m].
+    /// eta_j \[m\].
     pub heights_m: [f64; 4],
     /// d eta_j / dt = V d eta / ds [m/s]: `Some` for the harmonic rail (exact) and the
     /// random rail (slope of its grid cell), `None` for external inputs and the profile,
@@ -154,7 +154,7 @@ impl TrackSource {
         )
     }
 
-    /// A harmonic rail of amplitude [m] and wavelength [m].
+    /// A harmonic rail of amplitude \[m\] and wavelength \[m\].
     pub fn harmonic(amplitude_m: f64, wavelength_m: f64) -> Result<Self, Error> {
         Ok(Self::Harmonic(HarmonicTrack::new(
             amplitude_m,
@@ -184,7 +184,7 @@ impl TrackSource {
         }
     }
 
-    /// Records the leading axle's measured height [m] with the centre at
+    /// Records the leading axle's measured height \[m\] with the centre at
     /// `centre_distance_m`; only the profile source uses it, the others ignore it.
     pub fn record_leading(
         &mut self,

@@ -1,7 +1,7 @@
 use super::*;
 use crate::track::rng::Xoshiro256StarStar;
 
-/// Axle offsets of the default coach [m], leading first.
+/// Axle offsets of the default coach \[m\], leading first.
 const D: [f64; 4] = [10.78, 8.22, -8.22, -10.78];
 
 /// Independent linear interpolation in a table (x increasing), holding the ends.
