@@ -217,8 +217,9 @@ fn cpp_example_compiles_with_warnings_as_errors_and_matches_the_frequency_respon
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The library's simulator on the axle signals the example builds from the same CSV:
-/// rms of comfort.aw_C/_B1/_B2 over the ride.
+/// The library's simulator on the axle signals the example builds from the same CSV,
+/// ramped between communication points as fmpy passes them: rms of comfort.aw_C/_B1/_B2
+/// over the ride (the sample at t = 0 included, as in the example).
 fn library_ride_rms(csv: &Path, speed_kmh: f64, duration_s: f64, step_s: f64) -> [f64; 3] {
     let text = std::fs::read_to_string(csv).unwrap();
     let rows: Vec<Vec<f64>> = text
@@ -236,27 +237,30 @@ fn library_ride_rms(csv: &Path, speed_kmh: f64, duration_s: f64, step_s: f64) ->
         eta[k - 1] + f * (eta[k] - eta[k - 1])
     };
     let v = vehicle();
-    let lags =
-        axle_leads_s(&v, speed_kmh / 3.6).map(|lead| lead - axle_leads_s(&v, speed_kmh / 3.6)[0]);
+    let leads = axle_leads_s(&v, speed_kmh / 3.6);
+    let lags = leads.map(|lead| lead - leads[0]);
+    let at = |t: f64| lags.map(|lag| interp(t + lag));
     let mut sim = Simulator::new(v, ZETA, step_s).unwrap();
-    let set = |sim: &mut Simulator, t: f64| {
-        for j in 0..4 {
-            sim.set_linear_input(j, interp(t + lags[j]));
-        }
-    };
-    set(&mut sim, 0.0);
+    let first = at(0.0);
+    for j in 0..4 {
+        sim.set_linear_input(j, first[j]);
+    }
     sim.settle();
     let n = (duration_s / step_s).round() as usize;
     let mut sum_sq = [0.0; 3];
     for k in 0..n {
-        set(&mut sim, k as f64 * step_s);
+        let (h0, h1) = (at(k as f64 * step_s), at((k + 1) as f64 * step_s));
+        for j in 0..4 {
+            sim.set_linear_input(j, h0[j]);
+            sim.set_linear_rate(j, (h1[j] - h0[j]) / step_s);
+        }
         sim.step(step_s).unwrap();
         let y = sim.outputs();
         for (p, (_, point)) in POINTS.iter().enumerate() {
             sum_sq[p] += y[Output::WeightedAcceleration(*point).index()].powi(2);
         }
     }
-    // the example's rms includes the sample at t = 0 (zero: the start is at rest)
+    // the weighted accelerations start at zero (the filters start at rest)
     sum_sq.map(|s| (s / (n + 1) as f64).sqrt())
 }
 
@@ -295,7 +299,7 @@ fn external_track_through_the_axle_inputs_and_the_profile_input_agree() {
     for (k, (name, _)) in POINTS.iter().enumerate() {
         let fmu = num(&report[format!("comfort.aw_{name}")]["rms_axles"]);
         assert!(
-            (fmu / library[k] - 1.0).abs() < 1e-9,
+            (fmu / library[k] - 1.0).abs() < 1e-6,
             "{name}: fmpy {fmu} vs library {}",
             library[k]
         );

@@ -13,14 +13,26 @@ library (`railride track`, a random ORE B176 rail). It then rides the FMU twice:
    it against the distance it integrates from `vehicle.speed` and replays it to the
    trailing axles, linear in distance between the recorded points.
 
-At a constant speed both are the same piecewise-linear rail, so the results agree to
-rounding when the CSV is sampled on the communication grid. They differ slightly in the
-arithmetic: the master computes t - (d_1 - d_j) / V in time, the FMU s - (d_1 - d_j) in
-a distance it accumulates step by step, and fmpy evaluates its input table by its own
-interpolation at each communication point. With a CSV coarser than the step, fmpy
-interpolates the leading input between samples and the FMU's delay line interpolates
-between the steps, which are different knots: the difference is then of the order of
-the rail's curvature times the sample spacing squared.
+Both routes give the FMU ramps (first-order hold): fmpy passes the slope of its input
+table with each value (`set_input_derivatives=True`), the FMU ramps the trailing axles
+between the delayed heights at the two ends of each step. At a constant speed and with
+the CSV sampled on the communication grid they are then the same piecewise-linear rail,
+and the outputs agree to about 1e-8 of their rms (tests/examples.rs asserts 1e-7). What
+is left is arithmetic, not physics: the master delays in time, t - (d_1 - d_j) / V, the
+FMU in the distance it accumulates step by step, and the table is shifted by 1e-6 of a
+step (below).
+
+Two fmpy 0.3.32 details are worked around here:
+- at a communication point that coincides with a table time, fmpy takes the slope of the
+  segment *before* it (numpy `searchsorted`, side left), a ramp one step late; the table
+  times are shifted 1e-6 of a step earlier so that it takes the segment ahead (the values
+  move by slope x 1e-9 s, about 1e-8 relative);
+- `set_input_derivatives` allocates slopes for exactly 9 inputs, so all nine continuous
+  inputs of the FMU are in the table (the ignored ones at their start values).
+
+Without input derivatives (held inputs) the two routes differ by about half a step: the
+master's held axle inputs are staircases while the FMU still ramps the trailing axles of
+the profile; that is 0.3 % in the rms and a few % in the peaks at 1 ms.
 
     python examples/python/external_track.py [--fmu ...] [--railride target/release/railride] [--csv FILE]
 """
@@ -46,11 +58,20 @@ def axle_offsets(md):
     return np.array([a_c + a_b, a_c - a_b, -(a_c - a_b), -(a_c + a_b)])
 
 
-def signals(columns):
-    """fmpy's input format: a structured array, `time` first."""
-    table = np.zeros(len(columns["time"]), dtype=[(n, np.float64) for n in columns])
-    for n, values in columns.items():
-        table[n] = values
+# Every continuous input of the FMU at its start value (see the fmpy note above).
+IDLE_INPUTS = {"track.eta_1": 0.0, "track.eta_2": 0.0, "track.eta_3": 0.0, "track.eta_4": 0.0,
+               "track.eta": 0.0, "suspension.damping_factor_1": 1.0, "suspension.damping_factor_2": 1.0,
+               "suspension.force_1": 0.0, "suspension.force_2": 0.0}
+
+
+def signals(time, columns, step):
+    """fmpy's input format: a structured array, `time` first, every input present; the
+    times shifted 1e-6 of a step earlier so that fmpy's slope is the one ahead."""
+    names = ["time"] + list(IDLE_INPUTS)
+    table = np.zeros(len(time), dtype=[(n, np.float64) for n in names])
+    table["time"] = time - 1e-6 * step
+    for n, idle in IDLE_INPUTS.items():
+        table[n] = columns.get(n, idle)
     return table
 
 
@@ -63,6 +84,7 @@ def ride(fmu, source, speed, inputs, stop, step):
         start_values={"track.source": source, "vehicle.speed": speed},
         input=inputs,
         output=OUTPUTS,
+        set_input_derivatives=True,
     )
 
 
@@ -75,7 +97,6 @@ def main():
     parser.add_argument("--speed-kmh", type=float, default=200.0)
     parser.add_argument("--duration", type=float, default=20.0, help="[s]")
     parser.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
-    parser.add_argument("--csv-step", type=float, help="sample spacing of the written CSV [s] (default: --step)")
     parser.add_argument("--seed", type=int, default=11)
     args = parser.parse_args()
     speed = args.speed_kmh / 3.6
@@ -85,7 +106,7 @@ def main():
         csv = os.path.join(tempfile.mkdtemp(prefix="railride-track-"), "track.csv")
         subprocess.run(
             [args.railride, "track", "--speed-kmh", repr(args.speed_kmh), "--duration", repr(args.duration),
-             "--step", repr(args.csv_step or args.step), "--track", "low", "--seed", str(args.seed),
+             "--step", repr(args.step), "--track", "low", "--seed", str(args.seed),
              "--out", csv],
             check=True, stdout=subprocess.DEVNULL,
         )
@@ -94,12 +115,11 @@ def main():
 
     md = read_model_description(args.fmu)
     d = axle_offsets(md)
-    grid = np.arange(int(round(args.duration / args.step)) + 1) * args.step
-    axles = {"time": grid}
-    for j in range(4):
-        axles[f"track.eta_{j + 1}"] = np.interp(grid - (d[0] - d[j]) / speed, t_rec, eta)
-    by_axles = ride(args.fmu, 1, speed, signals(axles), args.duration, args.step)
-    by_profile = ride(args.fmu, 2, speed, signals({"time": t_rec, "track.eta": eta}), args.duration, args.step)
+    grid = np.arange(int(round(args.duration / args.step)) + 1) * args.step  # communication points
+    axles = {f"track.eta_{j + 1}": np.interp(grid - (d[0] - d[j]) / speed, t_rec, eta) for j in range(4)}
+    profile = {"track.eta": np.interp(grid, t_rec, eta)}
+    by_axles = ride(args.fmu, 1, speed, signals(grid, axles, args.step), args.duration, args.step)
+    by_profile = ride(args.fmu, 2, speed, signals(grid, profile, args.step), args.duration, args.step)
 
     report = {"csv": csv, "samples": len(t_rec), "speed_kmh": args.speed_kmh, "duration_s": args.duration}
     for name in OUTPUTS:
