@@ -63,6 +63,11 @@ fn check_rms(model: &ComfortModel, speed_kmh: f64, zeta: f64, record_s: f64, rms
         let rel = model.rms_relative_std(v, zeta, &low, *point, Weighting::Wab, record_s);
         let got = num(&rms[name]);
         let dev = got / sigma[k] - 1.0;
+        eprintln!(
+            "{speed_kmh} km/h, zeta {zeta}, {name}: rms/sigma_w - 1 = {:+.2} % (std {:.2} %)",
+            100.0 * dev,
+            100.0 * rel
+        );
         assert!(
             dev.abs() < SIGMAS * rel,
             "{speed_kmh} km/h, zeta {zeta}, {name}: rms {got} vs sigma_w {} ({:+.2} %, \
@@ -131,6 +136,7 @@ fn check_harmonic(label: &str, speed_kmh: f64, freq_hz: f64, printed: &[f64]) {
     let expected = harmonic_rms(speed_kmh, freq_hz, 1e-3);
     for k in 0..3 {
         let rel = printed[k] / expected[k] - 1.0;
+        eprintln!("{label}, {freq_hz} Hz, {}: {:+.4} %", POINTS[k].0, 100.0 * rel);
         assert!(
             rel.abs() < 5e-3,
             "{label}, {freq_hz} Hz, {}: rms {} vs {} from the frequency response ({:+.3} %)",

@@ -19,6 +19,11 @@ The same rail (same seed), speed and zeta_c ride once with the passive suspensio
 (f = 1) and once with the controller; the script prints the FMU's EN 12299 N_MV at
 C, B1 and B2 for both as JSON.
 
+What it shows (120 s, seed 5, defaults): it helps above the bogies at every speed
+(B1/B2 -19 to -25 % at 120-300 km/h except B2 at 120 km/h, -6 %), where the law acts;
+at the centre it is mixed (-13 % at 120, +11 % at 200, -24 % at 300 km/h): the carbody's
+first bending mode (8 Hz) dominates C at some speeds and the law does not see it.
+
     python examples/python/skyhook.py [--fmu ...] [--speed-kmh 200] [--duration 120] [--gain 2]
 """
 import argparse
