@@ -400,7 +400,8 @@ fn dask_sweep_equals_a_serial_run_and_the_frequency_domain_study() {
         // bit for bit: the same FMU, rail and arithmetic in another process
         assert_eq!(x["rms_aw"], y["rms_aw"]);
         assert_eq!(x["n_mv"], y["n_mv"]);
-        assert_ne!(x["pid"], y["pid"], "the ride ran in a worker process");
+        assert_ne!(x["pid"], cluster["client_pid"], "the ride ran in a worker process");
+        assert_eq!(y["pid"], serial["client_pid"]);
         check_rms(
             &model,
             num(&x["speed_kmh"]),

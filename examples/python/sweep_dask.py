@@ -115,7 +115,7 @@ def main():
             client.close()
             if cluster is not None:
                 cluster.close()
-    print(json.dumps({"where": where, "duration_s": args.duration, "settle_s": args.settle,
+    print(json.dumps({"where": where, "client_pid": os.getpid(), "duration_s": args.duration, "settle_s": args.settle,
                       "seed": args.seed, "rides": rows}, indent=2))
 
 
