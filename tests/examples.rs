@@ -136,7 +136,11 @@ fn check_harmonic(label: &str, speed_kmh: f64, freq_hz: f64, printed: &[f64]) {
     let expected = harmonic_rms(speed_kmh, freq_hz, 1e-3);
     for k in 0..3 {
         let rel = printed[k] / expected[k] - 1.0;
-        eprintln!("{label}, {freq_hz} Hz, {}: {:+.4} %", POINTS[k].0, 100.0 * rel);
+        eprintln!(
+            "{label}, {freq_hz} Hz, {}: {:+.4} %",
+            POINTS[k].0,
+            100.0 * rel
+        );
         assert!(
             rel.abs() < 5e-3,
             "{label}, {freq_hz} Hz, {}: rms {} vs {} from the frequency response ({:+.3} %)",
@@ -400,7 +404,10 @@ fn dask_sweep_equals_a_serial_run_and_the_frequency_domain_study() {
         // bit for bit: the same FMU, rail and arithmetic in another process
         assert_eq!(x["rms_aw"], y["rms_aw"]);
         assert_eq!(x["n_mv"], y["n_mv"]);
-        assert_ne!(x["pid"], cluster["client_pid"], "the ride ran in a worker process");
+        assert_ne!(
+            x["pid"], cluster["client_pid"],
+            "the ride ran in a worker process"
+        );
         assert_eq!(y["pid"], serial["client_pid"]);
         check_rms(
             &model,

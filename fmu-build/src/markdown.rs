@@ -1,7 +1,7 @@
 //! The README's variable table, generated from the variable table like
 //! modelDescription.xml, between the markers [`BEGIN`] and [`END`].
 
-use railride::fmi2::variables::table;
+use railride::fmi2::variables::{TRACK_SOURCE_TYPE, VarType, table};
 
 /// Marker line before the generated table.
 pub const BEGIN: &str =
@@ -19,8 +19,8 @@ fn cell(s: &str) -> String {
 /// The variable table in Markdown: one row per variable, in value-reference order.
 pub fn variables_table() -> String {
     let mut out = String::from(
-        "| name | vr | causality | variability | unit | start | description |\n\
-         |---|---|---|---|---|---|---|\n",
+        "| name | vr | type | causality | variability | unit | start | description |\n\
+         |---|---|---|---|---|---|---|---|\n",
     );
     for v in table() {
         let unit = match v.display_unit {
@@ -28,8 +28,13 @@ pub fn variables_table() -> String {
             None => v.unit.to_string(),
         };
         let start = v.start.map(|s| s.to_string()).unwrap_or_default();
+        let kind = match v.var_type {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Enumeration => TRACK_SOURCE_TYPE.0,
+        };
         out.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} | {} |\n",
+            "| `{}` | {} | {kind} | {} | {} | {} | {} | {} |\n",
             v.name,
             v.vr,
             v.causality.as_str(),
@@ -39,6 +44,13 @@ pub fn variables_table() -> String {
             cell(&v.description)
         ));
     }
+    let (name, items) = TRACK_SOURCE_TYPE;
+    out.push_str(&format!("\n`{name}` (Enumeration, an fmi2Integer):"));
+    for (value, item, description) in items {
+        out.push_str(&format!(" {value} `{item}` ({description});"));
+    }
+    out.pop();
+    out.push_str(".\n");
     out
 }
 
