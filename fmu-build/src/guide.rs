@@ -23,7 +23,10 @@ print(result["comfort.N_MV_C"][-1])</pre>
 the carbody centre, so it meets the rail d<sub>j</sub>/V earlier), or
 <code>track.source</code> = 2 (profile) and only <code>track.eta</code>, the height under
 the leading axle, which the FMU delays to the others along the distance it integrates from
-<code>vehicle.speed</code>. A controller sets <code>suspension.damping_factor_1/2</code>
+<code>vehicle.speed</code>. The internal sources ramp the trailing axles over each step
+between their heights at its two ends; give <code>track.eta</code> its derivative
+(<code>fmi2SetRealInputDerivatives</code>) to ramp the leading axle too, otherwise it is
+held over the step. A controller sets <code>suspension.damping_factor_1/2</code>
 (1 = passive) or the actuator forces <code>suspension.force_1/2</code> between steps, from
 <code>carbody.vel_B1/_B2</code> and <code>suspension.stroke_rate_1/2</code>.</p>
 <p>From C or C++: unzip the FMU, <code>dlopen</code>

@@ -351,8 +351,9 @@ inputs (<code>fmi2SetRealInputDerivatives</code>), for ramps. Discretisations ar
 step size, damping factors and damping ratio. The damping factors are held over each step.
 The run starts at rest under the inputs present at <code>fmi2ExitInitializationMode</code>
 (static equilibrium). Tunable parameters: {tunable}; the others can only be set before
-<code>fmi2ExitInitializationMode</code>. <code>vehicle.speed</code> does not enter the
-dynamics: the master gives the four axle inputs.</p>
+<code>fmi2ExitInitializationMode</code>. <code>vehicle.speed</code> moves the internal
+track sources (profile, harmonic, random) under the axles; with <code>axles</code> the
+master gives the four heights and the speed is not used.</p>
 <p>Directional derivatives (<code>fmi2GetDirectionalDerivative</code>) of outputs with
 respect to inputs are exact. Output derivatives of order 1 are available. FMU states can be
 saved, restored (also into another instance) and serialized (versioned,

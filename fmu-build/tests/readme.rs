@@ -33,3 +33,25 @@ fn table_lists_every_variable_once() {
         );
     }
 }
+
+#[test]
+fn fmu_documentation_has_the_quick_start_the_comfort_index_and_every_variable() {
+    let html = fmu_build::documentation();
+    for section in [
+        "<h2>Quick start</h2>",
+        "<h2>The comfort index</h2>",
+        "simulate_fmu(",
+    ] {
+        assert!(
+            html.contains(section),
+            "documentation/index.html lacks {section}"
+        );
+    }
+    for v in railride::fmi2::variables::table() {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{} is not documented",
+            v.name
+        );
+    }
+}
