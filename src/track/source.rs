@@ -248,7 +248,7 @@ impl TrackSource {
         })
     }
 
-    /// The heights [m] of the internal rails (harmonic, random) under the four axles with
+    /// The heights \[m\] of the internal rails (harmonic, random) under the four axles with
     /// the centre at `centre_distance_m`, without rates: the stepping's fast path.
     /// `None` for the sources fed from outside (axles, profile).
     pub fn rail_heights_m(
