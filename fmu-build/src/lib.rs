@@ -14,6 +14,8 @@ use railride::fmi2::variables::{
 use railride::sim::NU;
 use railride::sim::system::feedthrough;
 use railride::{Vehicle, VehicleParams};
+pub mod guide;
+pub mod markdown;
 pub mod xml;
 
 /// The workspace root (the railride crate).
@@ -342,15 +344,16 @@ first vertical bending) on two bogies (bounce, pitch), excited by the track irre
 under its four axles. The carbody accelerations at the centre C and above the bogie pivots
 B1 and B2 are weighted with the EN 12299 filter W<sub>ab</sub>; the rms of
 <code>comfort.aw_*</code> over 5 s blocks gives the comfort index N<sub>MV</sub>.</p>
-<h2>Stepping</h2>
+{guide}<h2>Stepping</h2>
 <p>The vehicle and the three filters are one linear system. Every communication step is
 exact for inputs held over the step and, when the master gives first derivatives of the
 inputs (<code>fmi2SetRealInputDerivatives</code>), for ramps. Discretisations are cached per
 step size, damping factors and damping ratio. The damping factors are held over each step.
 The run starts at rest under the inputs present at <code>fmi2ExitInitializationMode</code>
 (static equilibrium). Tunable parameters: {tunable}; the others can only be set before
-<code>fmi2ExitInitializationMode</code>. <code>vehicle.speed</code> does not enter the
-dynamics: the master gives the four axle inputs.</p>
+<code>fmi2ExitInitializationMode</code>. <code>vehicle.speed</code> moves the internal
+track sources (profile, harmonic, random) under the axles; with <code>axles</code> the
+master gives the four heights and the speed is not used.</p>
 <p>Directional derivatives (<code>fmi2GetDirectionalDerivative</code>) of outputs with
 respect to inputs are exact. Output derivatives of order 1 are available. FMU states can be
 saved, restored (also into another instance) and serialized (versioned,
@@ -363,6 +366,7 @@ rail).</p>
 </body></html>
 "#,
         version = env!("CARGO_PKG_VERSION"),
+        guide = guide::quick_start_html(),
         tunable = tunable.join(", "),
         size = railride::fmi2::snapshot::FIXED_SIZE,
         cats = LOG_CATEGORIES

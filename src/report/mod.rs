@@ -10,6 +10,7 @@ pub mod figures;
 pub mod ride;
 pub mod staging;
 pub mod tables;
+pub mod track;
 
 use std::fmt::{self, Write};
 use std::path::{Path, PathBuf};
