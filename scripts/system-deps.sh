@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # System packages the host tests need and a fresh machine may lack: valgrind (C host
-# under memcheck), binutils (nm -D symbol check) and libclang (bindgen, for the `fmi`
+# under memcheck), binutils (nm -D symbol check), g++ (the C++ example) and libclang (bindgen, for the `fmi`
 # crate that serves as the Rust FMI host). Installs only what is missing, with apt-get.
 set -euo pipefail
 need=()
 command -v valgrind >/dev/null 2>&1 || need+=(valgrind)
 command -v nm >/dev/null 2>&1 || need+=(binutils)
+command -v g++ >/dev/null 2>&1 || need+=(g++)
 if ! compgen -G "/usr/lib/llvm-*/lib/libclang*.so*" >/dev/null \
     && ! compgen -G "/usr/lib/x86_64-linux-gnu/libclang*.so*" >/dev/null; then
     need+=(libclang1-14 libclang-common-14-dev)
