@@ -210,11 +210,57 @@ fn bad_values(var: &Variable) -> Vec<f64> {
     v
 }
 
+fn set_integer(vrs: Vec<u32>, values: Vec<c_int>) -> Call {
+    // SAFETY (of the closure): valid arrays of the same length.
+    Box::new(move |i| unsafe { (i.api.set_integer)(i.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+}
+
+/// fmi2SetInteger of an Integer or Enumeration variable: out of its range (NaN and
+/// infinities cannot be passed), twice in one call, fixed after initialization.
+fn integer_cases(out: &mut Vec<Case>, var: &Variable) {
+    let range = var.range.clone().expect("a range");
+    let mut bad = vec![i32::MIN, i32::MAX];
+    if range.min > f64::from(i32::MIN) {
+        bad.push(range.min as i32 - 1);
+    }
+    if range.max < f64::from(i32::MAX) {
+        bad.push(range.max as i32 + 1);
+    }
+    for at in [At::Instantiated, At::Init] {
+        for v in bad.iter().filter(|v| !range.contains(f64::from(**v))) {
+            out.push(case(
+                format!("fmi2SetInteger {} = {v}", var.name),
+                at,
+                format!("{} = {v} is not allowed: it must be {range}", var.name),
+                set_integer(vec![var.vr], vec![*v]),
+            ));
+        }
+        out.push(case(
+            format!("fmi2SetInteger {} twice", var.name),
+            at,
+            format!("value reference {} appears twice", var.vr),
+            set_integer(vec![var.vr, var.vr], vec![1, 1]),
+        ));
+    }
+    if var.variability == Variability::Fixed {
+        out.push(case(
+            format!("fixed {} after initialization", var.name),
+            At::Stepping,
+            format!(
+                "{} (value reference {}) is a fixed parameter",
+                var.name, var.vr
+            ),
+            set_integer(vec![var.vr], vec![range.min as i32]),
+        ));
+    }
+}
+
 fn value_cases(out: &mut Vec<Case>) {
     let vars = table();
     let eta_1 = of(Causality::Input)[0];
     for var in &vars {
         if var.var_type != VarType::Real {
+            integer_cases(out, var);
             for at in [At::Instantiated, At::Init] {
                 out.push(case(
                     format!("fmi2SetReal of {:?} {}", var.var_type, var.name),
