@@ -539,7 +539,15 @@ impl Model {
             track: self.track,
             leading: self.leading,
             external_eta: self.external_eta,
-            drive: self.drive.clone(),
+            // a track source changed before initialization has no drive yet: save the one
+            // it will get, so that the state decodes (its drive must match track.source)
+            drive: match self.drive_stale {
+                true => self
+                    .track
+                    .drive(&self.params)
+                    .unwrap_or_else(|_| self.drive.clone()),
+                false => self.drive.clone(),
+            },
         }
     }
 
