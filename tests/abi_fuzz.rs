@@ -47,6 +47,8 @@ enum Op {
         order: u8,
         value: u8,
     },
+    /// fmi2SetInteger: (variable pick, mostly an Integer or Enumeration one; value pick).
+    SetInteger(u8, u8),
     DoStep {
         off: bool,
         h: u8,
@@ -83,6 +85,7 @@ fn ops() -> impl Strategy<Value = Op> {
         1 => Just(Op::Terminate),
         2 => Just(Op::Reset),
         8 => prop::collection::vec((any::<u16>(), any::<u8>()), 1..4).prop_map(Op::SetReal),
+        2 => (any::<u8>(), any::<u8>()).prop_map(|(p, v)| Op::SetInteger(p, v)),
         2 => (any::<u16>(), 0u8..6, any::<u8>())
             .prop_map(|(pick, order, value)| Op::InputDerivative { pick, order, value }),
         8 => (prop::bool::weighted(0.1), 0u8..12).prop_map(|(off, h)| Op::DoStep { off, h }),
@@ -187,6 +190,7 @@ impl Run {
 
 struct Tables {
     vars: Vec<Variable>,
+    integers: Vec<u32>,
     settable: Vec<u32>,
     all: Vec<u32>,
     outputs: Vec<u32>,
@@ -208,6 +212,11 @@ impl Tables {
                 .collect()
         };
         Tables {
+            integers: vars
+                .iter()
+                .filter(|v| v.var_type != railride::fmi2::variables::VarType::Real)
+                .map(|v| v.vr)
+                .collect(),
             settable: vars
                 .iter()
                 .filter(|v| v.causality != Causality::Output)
@@ -229,6 +238,18 @@ impl Tables {
             14..19 => (k % n) as u32,
             _ => [n as u32, n as u32 + 1000, u32::MAX][k % 3],
         }
+    }
+
+    /// fmi2SetInteger's reference and value: mostly an Integer variable, a good value.
+    fn integer(&self, pick: u8, value: u8) -> (u32, c_int) {
+        let vr = match pick % 8 {
+            0 => 0,
+            1 => self.vars.len() as u32,
+            _ if self.integers.is_empty() => 0,
+            k => self.integers[k as usize % self.integers.len()],
+        };
+        let v = [1, 2, 3, 4, 1, 0, 5, -1, 7, 12345][value as usize % 10];
+        (vr, v)
     }
 
     fn var(&self, vr: u32) -> Option<&Variable> {
@@ -308,6 +329,10 @@ fn exec(api: &Api, t: &Tables, c: C, run: &Run, op: &Op) -> (c_int, Reads) {
                 let d = value(None, *v) + 0.01;
                 let st = (api.set_input_derivatives)(c, &vr, 1, &order, &d);
                 (st, vec![])
+            }
+            Op::SetInteger(p, v) => {
+                let (vr, v) = t.integer(*p, *v);
+                ((api.set_integer)(c, &vr, 1, &v), vec![])
             }
             Op::DoStep { off, h } => {
                 let at = if *off { run.t + 0.25 } else { run.t };
@@ -404,6 +429,16 @@ fn predict(t: &Tables, run: &Run, machine: State, op: &Op) -> (Function, bool) {
             let input = t.var(vr).is_some_and(|v| v.causality == Causality::Input);
             let ok = input && *order < 3 && (value(None, *v) + 0.01).is_finite();
             (Function::SetRealInputDerivatives, ok)
+        }
+        Op::SetInteger(p, v) => {
+            let (vr, v) = t.integer(*p, *v);
+            let before_init = matches!(machine, State::Instantiated | State::InitializationMode);
+            let ok = t.var(vr).is_some_and(|var| {
+                var.var_type != railride::fmi2::variables::VarType::Real
+                    && (before_init || var.variability != Variability::Fixed)
+                    && var.range.as_ref().is_some_and(|r| r.contains(f64::from(v)))
+            });
+            (Function::SetInteger, ok)
         }
         Op::DoStep { off, h } => {
             let h = H[*h as usize];
