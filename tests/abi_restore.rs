@@ -46,3 +46,47 @@ fn a_state_saved_before_exit_restores_to_the_same_start() {
     assert_eq!(start(true), start(false));
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Regression: after fmi2SetInteger of `track.source` before initialization, the saved
+/// state restores (it used to keep the old source's drive and be refused by its own
+/// decoder), and the restored run equals the run that was not restored.
+#[test]
+fn a_state_saved_after_changing_the_track_source_restores() {
+    use railride::fmi2::variables::{Binding, VarType};
+    let (api, dir) = library();
+    let vars = table();
+    let Some(source) = vars.iter().find(|v| v.binding == Binding::TrackSource) else {
+        return; // no track sources in this FMU
+    };
+    let reals: Vec<u32> = vars
+        .iter()
+        .filter(|v| v.var_type == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let run = |restore: bool| {
+        let i = Instance::new(&api);
+        let mut y = vec![0.0; reals.len()];
+        // SAFETY: valid pointers and lengths.
+        unsafe {
+            assert_eq!((api.set_integer)(i.c, &source.vr, 1, &3), 0, "harmonic");
+            let mut s: C = std::ptr::null_mut();
+            assert_eq!((api.get_state)(i.c, &mut s), 0);
+            if restore {
+                assert_eq!((api.set_state)(i.c, s), 0, "{:?}", i.messages());
+            }
+            assert_eq!((api.free_state)(i.c, &mut s), 0);
+            assert_eq!((api.enter)(i.c), 0);
+            assert_eq!((api.exit)(i.c), 0);
+            for k in 0..100 {
+                assert_eq!((api.do_step)(i.c, k as f64 * 1e-3, 1e-3, 1), 0);
+            }
+            assert_eq!(
+                (api.get_real)(i.c, reals.as_ptr(), reals.len(), y.as_mut_ptr()),
+                0
+            );
+        }
+        y.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    };
+    assert_eq!(run(true), run(false));
+    let _ = std::fs::remove_dir_all(dir);
+}
