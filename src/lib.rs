@@ -28,22 +28,17 @@
 pub mod comfort;
 pub mod error;
 pub mod filters;
-// Units in brackets ("[m]", "[s]") in these modules' doc comments read to rustdoc as
-// links; until they are escaped (as in `track`), they are not reported.
-#[allow(rustdoc::broken_intra_doc_links, rustdoc::private_intra_doc_links)]
 pub mod fmi2;
 pub mod frf;
 pub mod model;
 pub mod optimize;
 pub mod quadrature;
 pub mod report;
-#[allow(rustdoc::broken_intra_doc_links)]
 pub mod sim;
 pub mod study;
 pub mod track;
 
 // Time-domain ride evaluation, and the byte snapshots its stateful pieces share.
-#[allow(rustdoc::broken_intra_doc_links)]
 pub mod ride;
 pub mod snapshot;
 

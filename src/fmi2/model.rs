@@ -24,7 +24,7 @@ mod derivatives;
 mod track;
 pub use track::TrackParams;
 
-/// Default communication step [s] (the DefaultExperiment's).
+/// Default communication step \[s\] (the DefaultExperiment's).
 pub const DEFAULT_STEP_S: f64 = 1e-3;
 
 /// One instance's model data.
@@ -352,7 +352,7 @@ impl Model {
         Ok(())
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time_s(&self) -> f64 {
         self.sim.time_s()
     }

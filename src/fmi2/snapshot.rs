@@ -55,9 +55,9 @@ pub struct Saved {
     pub params: VehicleParams,
     /// Running speed [m/s].
     pub speed_m_per_s: f64,
-    /// Experiment start time [s].
+    /// Experiment start time \[s\].
     pub start_time_s: f64,
-    /// Experiment stop time [s], if defined.
+    /// Experiment stop time \[s\], if defined.
     pub stop_time_s: Option<f64>,
     /// The simulator's data.
     pub sim: Snapshot,

@@ -7,9 +7,9 @@ use crate::error::Range;
 use crate::model::points::Point;
 use crate::track::psd::{A_HIGH_QUALITY, A_LOW_QUALITY};
 
-/// Default harmonic amplitude [m].
+/// Default harmonic amplitude \[m\].
 pub const DEFAULT_AMPLITUDE_M: f64 = 1e-3;
-/// Default harmonic wavelength [m].
+/// Default harmonic wavelength \[m\].
 pub const DEFAULT_WAVELENGTH_M: f64 = 20.0;
 /// Default seed of the random rail.
 pub const DEFAULT_SEED: i32 = 1;

@@ -140,19 +140,19 @@ pub enum Binding {
     Output(Output),
     /// `track.source`, the 1-based item of [`TRACK_SOURCE_TYPE`].
     TrackSource,
-    /// `track.eta`, the profile source's input at the leading axle [m].
+    /// `track.eta`, the profile source's input at the leading axle \[m\].
     TrackEta,
-    /// Harmonic amplitude [m].
+    /// Harmonic amplitude \[m\].
     HarmonicAmplitude,
-    /// Harmonic wavelength [m].
+    /// Harmonic wavelength \[m\].
     HarmonicWavelength,
     /// Roughness A of the random rail [rad m].
     Roughness,
     /// Seed of the random rail.
     Seed,
-    /// Distance travelled by the carbody centre [m].
+    /// Distance travelled by the carbody centre \[m\].
     Distance,
-    /// Height applied under axle j [m].
+    /// Height applied under axle j \[m\].
     AppliedHeight(usize),
     /// A comfort statistic at a point.
     Comfort(ComfortOutput, crate::model::points::Point),

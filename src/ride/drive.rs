@@ -68,7 +68,7 @@ impl RideDrive {
         self.source.kind()
     }
 
-    /// Distance of the carbody centre along the track [m].
+    /// Distance of the carbody centre along the track \[m\].
     pub fn distance_m(&self) -> f64 {
         self.distance_m
     }
@@ -113,7 +113,7 @@ impl RideDrive {
     }
 
     /// One step of `step_s` at `speed_m_per_s` (>= 0). `leading` is the profile
-    /// source's (`track.eta` [m], its rate [m/s]); other sources ignore it. With the
+    /// source's (`track.eta` \[m\], its rate [m/s]); other sources ignore it. With the
     /// harmonic and random sources the simulator's axle inputs must be the rail under
     /// the axles ([`Self::place`] before the first step; every step leaves them so).
     pub fn step(

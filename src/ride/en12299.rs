@@ -26,7 +26,7 @@
 use crate::error::{Error, Range};
 use crate::snapshot::{ByteReader, ByteWriter};
 
-/// Length of one evaluation block [s].
+/// Length of one evaluation block \[s\].
 pub const BLOCK_DURATION_S: f64 = 5.0;
 /// Phi^-1(0.95), the standard normal 95 % quantile.
 pub const NORMAL_QUANTILE_95: f64 = 1.644_853_626_951_472_2;
@@ -105,7 +105,7 @@ impl ComfortStatistics {
         })
     }
 
-    /// The sample time h [s].
+    /// The sample time h \[s\].
     pub fn sample_time_s(&self) -> f64 {
         self.sample_time_s
     }

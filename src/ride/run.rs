@@ -19,7 +19,7 @@ use crate::ride::welch::{Psd, Welch};
 use crate::sim::{Output, Simulator};
 use crate::track::{AxleOffsets, TrackSource, TrackSpectrum};
 
-/// Allowed ride durations [s]: at least one 5 s block, at most a day.
+/// Allowed ride durations \[s\]: at least one 5 s block, at most a day.
 pub const RIDE_DURATION_S: Range = Range {
     min: 5.0,
     max: 86_400.0,
@@ -27,7 +27,7 @@ pub const RIDE_DURATION_S: Range = Range {
     max_inclusive: true,
     description: None,
 };
-/// Allowed steps [s].
+/// Allowed steps \[s\].
 pub const RIDE_STEP_S: Range = Range {
     min: 1e-5,
     max: 0.01,
@@ -55,15 +55,15 @@ pub struct RideConfig {
     pub spectrum: TrackSpectrum,
     /// The rail's seed.
     pub seed: u64,
-    /// Length of the recorded ride [s].
+    /// Length of the recorded ride \[s\].
     pub duration_s: f64,
-    /// Step [s].
+    /// Step \[s\].
     pub step_s: f64,
-    /// Settling run before the record [s].
+    /// Settling run before the record \[s\].
     pub settle_s: f64,
     /// Keep every n-th step in the time history (0: keep none).
     pub record_every: usize,
-    /// Welch segment length [samples] (a power of two; halved until it fits the ride).
+    /// Welch segment length \[samples\] (a power of two; halved until it fits the ride).
     pub welch_segment: usize,
 }
 
@@ -88,11 +88,11 @@ impl RideConfig {
 /// One kept instant of the ride.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RideSample {
-    /// Time since the start of the record [s].
+    /// Time since the start of the record \[s\].
     pub time_s: f64,
-    /// Distance of the carbody centre since the start of the settling run [m].
+    /// Distance of the carbody centre since the start of the settling run \[m\].
     pub distance_m: f64,
-    /// Heights under the four axles [m].
+    /// Heights under the four axles \[m\].
     pub heights_m: [f64; 4],
     /// Carbody accelerations at C, B1, B2 [m/s^2].
     pub acc_m_per_s2: [f64; 3],

@@ -19,7 +19,7 @@ use crate::sim::system::{CoachSystem, N_FILTER, N_VEHICLE, NU, NX, NY};
 /// What a discretisation depends on; compared bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Key {
-    /// Step size [s], as bits.
+    /// Step size \[s\], as bits.
     pub step_bits: u64,
     /// zeta_c, as bits.
     pub zeta_bits: u64,

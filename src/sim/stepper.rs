@@ -14,7 +14,7 @@ use crate::sim::system::{CoachSystem, FORCE, NU, NX, NY, Operating};
 /// The irregularity under the four axles at the start of a step and its rate over it.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AxleRamp {
-    /// eta_1..eta_4 at the start of the step [m].
+    /// eta_1..eta_4 at the start of the step \[m\].
     pub eta_m: [f64; N_AXLES],
     /// d eta / dt over the step [m/s]; zero for a held input.
     pub rate_m_per_s: [f64; N_AXLES],
@@ -49,7 +49,7 @@ pub fn damping_factor_range() -> Range {
     Range::closed(0.0, 100.0)
 }
 
-/// Allowed step sizes [s].
+/// Allowed step sizes \[s\].
 pub fn step_range() -> Range {
     Range::open(0.0, 10.0).describe("positive and at most 10 s")
 }
@@ -87,9 +87,9 @@ pub struct Snapshot {
     pub rates: [f64; NU],
     /// Damping factor rates.
     pub factor_rates: [f64; 2],
-    /// Time [s].
+    /// Time \[s\].
     pub time_s: f64,
-    /// Last step size [s].
+    /// Last step size \[s\].
     pub last_step_s: f64,
 }
 
@@ -118,7 +118,7 @@ impl Simulator {
         &self.vehicle
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time_s(&self) -> f64 {
         self.time_s
     }
@@ -148,7 +148,7 @@ impl Simulator {
         self.cache.computed
     }
 
-    /// Sets linear input `j` of u (0..4: eta [m], 4..6: force [N]); must be finite.
+    /// Sets linear input `j` of u (0..4: eta \[m\], 4..6: force \[N\]); must be finite.
     pub fn set_linear_input(&mut self, j: usize, value: f64) {
         self.inputs.linear[j] = value;
         self.outputs_valid = false;

@@ -37,7 +37,7 @@ pub enum Output {
     /// Rate of coordinate k [m/s or rad/s].
     Rate(usize),
     /// Secondary vertical suspension stroke of bogie i (0 front), positive when the
-    /// carbody rises relative to the bogie [m].
+    /// carbody rises relative to the bogie \[m\].
     Stroke(usize),
     /// Rate of [`Output::Stroke`] [m/s].
     StrokeRate(usize),

@@ -1,9 +1,9 @@
 //! The C ABI: the 34 FMI 2.0 co-simulation functions, each written out in full so that
-//! cbindgen sees it, each body going through [`with_component`] (or [`guarded`] for the
+//! cbindgen sees it, each body going through `with_component` (or `guarded` for the
 //! three functions without an instance). This is the only module with `unsafe`.
 //!
-//! Handles (instances and saved FMU states) are created by [`into_handle`] and destroyed
-//! by [`from_handle`], nowhere else. The host's variadic logger is always called with
+//! Handles (instances and saved FMU states) are created by `into_handle` and destroyed
+//! by `from_handle`, nowhere else. The host's variadic logger is always called with
 //! the format `"%s"` and the message as its argument.
 #![allow(non_snake_case, non_camel_case_types)]
 

@@ -18,9 +18,9 @@ use crate::track::{AxleOffsets, TrackSource, TrackSourceKind, TrackSpectrum};
 pub struct TrackParams {
     /// Which source feeds the axles.
     pub source: TrackSourceKind,
-    /// Harmonic amplitude [m].
+    /// Harmonic amplitude \[m\].
     pub amplitude_m: f64,
-    /// Harmonic wavelength [m].
+    /// Harmonic wavelength \[m\].
     pub wavelength_m: f64,
     /// Roughness A of the random rail [rad m].
     pub roughness_rad_m: f64,
