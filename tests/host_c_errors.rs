@@ -8,43 +8,13 @@ mod common;
 
 use common::*;
 use railride::fmi2::variables::{Binding, Causality, guid, table};
-use std::process::Command;
 
 #[test]
 fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
     let dir = scratch("c-host-errors");
     let lib = extract("binaries/linux64/railride.so", &dir);
     let exe = dir.join("host_errors");
-    let headers = fmpy_dir().join("c-code");
-    assert!(
-        headers.join("fmi2Functions.h").is_file(),
-        "fmpy ships no FMI 2.0 headers"
-    );
-    let gcc = Command::new("gcc")
-        .args([
-            "-std=c11",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-pedantic",
-            "-g",
-            "-O1",
-        ])
-        .arg("-I")
-        .arg(&headers)
-        .arg("-I")
-        .arg(root().join("include"))
-        .arg(root().join("tests/c/host_errors.c"))
-        .arg("-o")
-        .arg(&exe)
-        .args(["-ldl", "-lm"])
-        .output()
-        .expect("gcc is installed");
-    assert!(
-        gcc.status.success(),
-        "gcc: {}",
-        String::from_utf8_lossy(&gcc.stderr)
-    );
+    compile_c_host("host_errors.c", &exe);
     let vars = table();
     let eta = vars
         .iter()
@@ -61,38 +31,15 @@ fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
         .iter()
         .take_while(|v| matches!(v.binding, Binding::Output(_)))
         .count();
-    let out = Command::new("valgrind")
-        .args([
-            "--error-exitcode=1",
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite,indirect,possible",
-            "--show-leak-kinds=definite,indirect,possible",
-        ])
-        .arg(&exe)
-        .arg(&lib)
-        .arg(guid())
-        .arg(eta.to_string())
-        .arg(output.to_string())
-        .arg(n_outputs.to_string())
-        .arg(vars.len().to_string())
-        .output()
-        .expect("valgrind is installed");
-    let (stdout, stderr) = (
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr),
-    );
-    assert!(
-        out.status.success(),
-        "host_errors failed:\n{stdout}\n{stderr}"
-    );
-    assert!(stdout.contains(", 0 failed"), "{stdout}");
-    assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "{stderr}");
-    for kind in ["definitely lost", "indirectly lost", "possibly lost"] {
-        assert!(
-            stderr.contains(&format!("{kind}: 0 bytes")) || !stderr.contains(kind),
-            "{kind}:\n{stderr}"
-        );
-    }
+    let args = [
+        lib.display().to_string(),
+        guid(),
+        eta.to_string(),
+        output.to_string(),
+        n_outputs.to_string(),
+        vars.len().to_string(),
+    ];
+    let (stdout, stderr) = run_under_valgrind(&exe, &args);
     println!(
         "valgrind (error paths): {}{}",
         stdout.trim(),

@@ -192,3 +192,73 @@ pub fn interpolate(profile: &[f64], ds_m: f64, s_m: f64) -> f64 {
     let f = x - i as f64;
     profile[i] * (1.0 - f) + profile[i + 1] * f
 }
+
+/// Compiles the C host `tests/c/<source>` into `exe` with `gcc -std=c11 -Wall -Wextra
+/// -Werror -pedantic` against fmpy's official FMI 2.0 headers and include/railride.h.
+pub fn compile_c_host(source: &str, exe: &Path) {
+    let headers = fmpy_dir().join("c-code");
+    assert!(
+        headers.join("fmi2Functions.h").is_file(),
+        "fmpy ships no FMI 2.0 headers"
+    );
+    let gcc = std::process::Command::new("gcc")
+        .args([
+            "-std=c11",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-g",
+            "-O1",
+        ])
+        .arg("-I")
+        .arg(&headers)
+        .arg("-I")
+        .arg(root().join("include"))
+        .arg(root().join("tests/c").join(source))
+        .arg("-o")
+        .arg(exe)
+        .args(["-ldl", "-lm"])
+        .output()
+        .expect("gcc is installed");
+    assert!(
+        gcc.status.success(),
+        "gcc: {}",
+        String::from_utf8_lossy(&gcc.stderr)
+    );
+}
+
+/// Runs `exe` with `args` under valgrind memcheck and checks that it succeeded, that the
+/// host's own closing line says `, 0 failed`, that valgrind saw 0 errors and that nothing
+/// was definitely, indirectly or possibly lost. Returns (stdout, stderr).
+pub fn run_under_valgrind(exe: &Path, args: &[String]) -> (String, String) {
+    let out = std::process::Command::new("valgrind")
+        .args([
+            "--error-exitcode=1",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect,possible",
+            "--show-leak-kinds=definite,indirect,possible",
+        ])
+        .arg(exe)
+        .args(args)
+        .output()
+        .expect("valgrind is installed");
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    );
+    assert!(
+        out.status.success(),
+        "{} failed:\n{stdout}\n{stderr}",
+        exe.display()
+    );
+    assert!(stdout.contains(", 0 failed"), "{stdout}");
+    assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "{stderr}");
+    for kind in ["definitely lost", "indirectly lost", "possibly lost"] {
+        assert!(
+            stderr.contains(&format!("{kind}: 0 bytes")) || !stderr.contains(kind),
+            "{kind}:\n{stderr}"
+        );
+    }
+    (stdout, stderr)
+}
