@@ -3,6 +3,8 @@
 //!
 //! - [`system`]: vehicle + three W_ab filters as one linear system, and its outputs.
 //! - [`discrete`]: exact discretisation over a step (held or ramped inputs) and a cache.
+//! - [`continuous`]: the same A, B, C, D evaluated at a point (derivatives and outputs)
+//!   for hosts that integrate the states themselves, and a cache.
 //! - [`stepper`]: the [`Simulator`] that owns the state and the input side.
 //!
 //! A track source plugs in through [`AxleSource`]: per step it gives the four axle
@@ -32,6 +34,7 @@
 //! assert_eq!(sim.discretisations_computed(), 1);
 //! ```
 
+pub mod continuous;
 pub mod discrete;
 pub mod stepper;
 pub mod system;

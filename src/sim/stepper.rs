@@ -8,6 +8,7 @@
 
 use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
+use crate::sim::continuous::{Continuous, ContinuousCache, OperatingKey};
 use crate::sim::discrete::{Cache, Key};
 use crate::sim::system::{CoachSystem, FORCE, NU, NX, NY, Operating};
 
@@ -70,6 +71,8 @@ pub struct Simulator {
     /// Step size of the last step, which selects the output matrices before the next.
     last_step_s: f64,
     cache: Cache,
+    /// Layouts for continuous-time evaluation (derivatives at a point).
+    continuous: ContinuousCache,
     outputs: [f64; NY],
     outputs_valid: bool,
 }
@@ -108,6 +111,7 @@ impl Simulator {
             time_s: 0.0,
             last_step_s: default_step_s,
             cache: Cache::default(),
+            continuous: ContinuousCache::default(),
             outputs: [0.0; NY],
             outputs_valid: false,
         })
@@ -190,6 +194,7 @@ impl Simulator {
     pub fn set_vehicle(&mut self, vehicle: Vehicle) {
         self.vehicle = vehicle;
         self.cache.clear();
+        self.continuous.clear();
         self.outputs_valid = false;
     }
 
@@ -203,6 +208,40 @@ impl Simulator {
     /// The continuous system at the current operating point.
     pub fn system(&self) -> CoachSystem {
         CoachSystem::new(&self.vehicle, self.operating())
+    }
+
+    /// Sets the state vector (a host that integrates it in continuous time).
+    pub fn set_state(&mut self, state: &[f64; NX]) {
+        self.state = *state;
+        self.outputs_valid = false;
+    }
+
+    /// The continuous-time layout of A, B, C, D at the current operating point, for
+    /// derivatives and outputs at any state and inputs (assembled once per point).
+    pub fn layout(&mut self) -> &Continuous {
+        let factors = self.inputs.damping_factor;
+        self.layout_with_factors(factors)
+    }
+
+    /// As [`Self::layout`] with other damping factors (for the exact partial
+    /// derivatives with respect to them).
+    pub fn layout_with_factors(&mut self, damping_factor: [f64; 2]) -> &Continuous {
+        let key = OperatingKey::new(self.zeta_c, damping_factor);
+        let (vehicle, zeta_c) = (&self.vehicle, self.zeta_c);
+        self.continuous.get(key, || {
+            CoachSystem::new(
+                vehicle,
+                Operating {
+                    zeta_c,
+                    damping_factor,
+                },
+            )
+        })
+    }
+
+    /// How many continuous-time layouts were assembled so far.
+    pub fn layouts_computed(&self) -> u64 {
+        self.continuous.computed
     }
 
     /// Puts the vehicle at rest under the current inputs (static deflection of the
