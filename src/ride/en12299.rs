@@ -69,9 +69,73 @@ pub struct ComfortStatistics {
     block_sum_sq: f64,
     /// Sum of a_w^2 over all samples.
     total_sum_sq: f64,
-    last_block_rms: f64,
-    /// Completed block rms values, ascending.
-    sorted_block_rms: Vec<f64>,
+    blocks: BlockValues,
+}
+
+/// The completed 5 s block values of one signal: the last one, and all of them in
+/// ascending order for the standard's percentile. Shared by the sampled statistics
+/// ([`ComfortStatistics`]) and those from integrals
+/// ([`crate::ride::integrals::IntegralComfort`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct BlockValues {
+    last: f64,
+    sorted: Vec<f64>,
+}
+
+impl BlockValues {
+    /// Adds the rms [m/s^2] of a block that just completed.
+    pub fn push(&mut self, rms: f64) {
+        let at = self.sorted.partition_point(|&x| x <= rms);
+        self.sorted.insert(at, rms);
+        self.last = rms;
+    }
+
+    /// Number of completed blocks.
+    pub fn len(&self) -> usize {
+        self.sorted.len()
+    }
+
+    /// True before the first block completes.
+    pub fn is_empty(&self) -> bool {
+        self.sorted.is_empty()
+    }
+
+    /// Completed block values [m/s^2], ascending.
+    pub fn sorted(&self) -> &[f64] {
+        &self.sorted
+    }
+
+    /// The value of the last completed block [m/s^2]; 0 before the first.
+    pub fn last(&self) -> f64 {
+        self.last
+    }
+
+    /// a_95 [m/s^2], the 95th percentile of the block values; 0 before the first.
+    pub fn a95(&self) -> f64 {
+        percentile_sorted(&self.sorted, PERCENTILE)
+    }
+
+    /// N_MV = 6 a_95.
+    pub fn n_mv(&self) -> f64 {
+        6.0 * self.a95()
+    }
+
+    /// Restores saved values: `last` and the ascending `sorted` ones (checked).
+    pub fn from_parts(last: f64, sorted: Vec<f64>) -> Result<Self, Error> {
+        if !sorted.windows(2).all(|w| w[0] <= w[1]) {
+            return Err(Error::parameter(
+                "saved comfort statistics state: block values in ascending order (1 = yes)",
+                0.0,
+                Range::exactly(1.0),
+            ));
+        }
+        Ok(Self { last, sorted })
+    }
+}
+
+/// N_gauss = 6 Phi^-1(0.95) sigma for the rms `sigma` [m/s^2] of a ride.
+pub fn n_gauss_of_rms(sigma_m_per_s2: f64) -> f64 {
+    6.0 * NORMAL_QUANTILE_95 * sigma_m_per_s2
 }
 
 impl ComfortStatistics {
@@ -100,8 +164,7 @@ impl ComfortStatistics {
             block_index: 0,
             block_sum_sq: 0.0,
             total_sum_sq: 0.0,
-            last_block_rms: 0.0,
-            sorted_block_rms: Vec::new(),
+            blocks: BlockValues::default(),
         })
     }
 
@@ -174,9 +237,7 @@ impl ComfortStatistics {
 
     fn complete_block(&mut self) {
         let rms = (self.block_sum_sq / self.samples_per_block).sqrt();
-        let at = self.sorted_block_rms.partition_point(|&x| x <= rms);
-        self.sorted_block_rms.insert(at, rms);
-        self.last_block_rms = rms;
+        self.blocks.push(rms);
         self.block_sum_sq = 0.0;
         self.block_index += 1;
     }
@@ -188,28 +249,34 @@ impl ComfortStatistics {
 
     /// Number of completed 5 s blocks.
     pub fn completed_blocks(&self) -> usize {
-        self.sorted_block_rms.len()
+        self.blocks.len()
     }
 
     /// Completed block rms values [m/s^2], ascending.
     pub fn block_rms_sorted(&self) -> &[f64] {
-        &self.sorted_block_rms
+        self.blocks.sorted()
     }
 
     /// rms [m/s^2] over the last completed 5 s block; 0 before the first completes.
     pub fn rms5(&self) -> f64 {
-        self.last_block_rms
+        self.blocks.last()
     }
 
     /// a_95 [m/s^2]: 95th percentile of the completed block rms values; 0 before the
     /// first block completes.
     pub fn a95(&self) -> f64 {
-        percentile_sorted(&self.sorted_block_rms, PERCENTILE)
+        self.blocks.a95()
     }
 
     /// N_MV by the standard method, 6 a_95 (a_95 in m/s^2); 0 before the first block.
     pub fn n_mv(&self) -> f64 {
-        6.0 * self.a95()
+        self.blocks.n_mv()
+    }
+
+    /// Integral of a_w^2 over the current (incomplete) block so far [m^2/s^3], each
+    /// sample held over its share of the block.
+    pub fn block_integral(&self) -> f64 {
+        self.block_sum_sq * self.sample_time_s
     }
 
     /// rms [m/s^2] of every sample so far; 0 before the first sample.
@@ -223,7 +290,7 @@ impl ComfortStatistics {
 
     /// N_gauss = 6 Phi^-1(0.95) times the running rms; 0 before the first sample.
     pub fn n_gauss(&self) -> f64 {
-        6.0 * NORMAL_QUANTILE_95 * self.running_rms()
+        n_gauss_of_rms(self.running_rms())
     }
 
     /// Bit-exact snapshot.
@@ -235,8 +302,8 @@ impl ComfortStatistics {
             .u64(self.block_index)
             .f64(self.block_sum_sq)
             .f64(self.total_sum_sq)
-            .f64(self.last_block_rms)
-            .f64s(&self.sorted_block_rms);
+            .f64(self.blocks.last())
+            .f64s(self.blocks.sorted());
         w.finish()
     }
 
@@ -249,8 +316,8 @@ impl ComfortStatistics {
         let blocks = r.u64()?;
         s.block_sum_sq = r.f64_in("block sum of squares", Range::non_negative())?;
         s.total_sum_sq = r.f64_in("total sum of squares", Range::non_negative())?;
-        s.last_block_rms = r.f64_in("last block rms", Range::non_negative())?;
-        s.sorted_block_rms = r.f64s(Range::exactly(blocks as f64))?;
+        let last = r.f64_in("last block rms", Range::non_negative())?;
+        let sorted = r.f64s(Range::exactly(blocks as f64))?;
         r.finish()?;
         s.block_index = blocks;
         let blocks_by_samples = s.position / s.samples_per_block;
@@ -261,13 +328,7 @@ impl ComfortStatistics {
                 Range::closed(blocks_by_samples - 1.0, blocks_by_samples),
             ));
         }
-        if !s.sorted_block_rms.windows(2).all(|w| w[0] <= w[1]) {
-            return Err(Error::parameter(
-                "saved comfort statistics state: block values in ascending order (1 = yes)",
-                0.0,
-                Range::exactly(1.0),
-            ));
-        }
+        s.blocks = BlockValues::from_parts(last, sorted)?;
         Ok(s)
     }
 }

@@ -1,8 +1,10 @@
-//! Time-domain ride evaluation: online EN 12299 comfort statistics and the Welch PSD
-//! used to compare a simulated ride with the frequency-domain study.
+//! Time-domain ride evaluation: online EN 12299 comfort statistics (from samples of
+//! steps, or from integrals a host's solver computes), and the Welch PSD used to
+//! compare a simulated ride with the frequency-domain study.
 
 pub mod drive;
 pub mod en12299;
+pub mod integrals;
 pub mod run;
 pub mod welch;
 
