@@ -69,6 +69,11 @@ impl ProfileDelay {
         self.points.back().map(|p| p.0)
     }
 
+    /// The newest point (distance \[m\], height \[m\]), if any.
+    pub fn newest_point(&self) -> Option<(f64, f64)> {
+        self.points.back().copied()
+    }
+
     /// Records the leading axle's height \[m\] at its distance \[m\] along the track.
     pub fn record(&mut self, distance_m: f64, height_m: f64) -> Result<(), Error> {
         Error::check(

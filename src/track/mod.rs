@@ -7,6 +7,7 @@ pub mod delay;
 pub mod harmonic;
 pub mod psd;
 pub mod random;
+pub mod rewind;
 pub mod rng;
 pub mod source;
 
@@ -14,4 +15,5 @@ pub use delay::ProfileDelay;
 pub use harmonic::HarmonicTrack;
 pub use psd::{TrackQuality, TrackSpectrum};
 pub use random::RandomTrack;
+pub use rewind::Rewind;
 pub use source::{AxleInputs, AxleOffsets, TrackSource, TrackSourceKind};

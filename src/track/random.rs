@@ -225,6 +225,27 @@ impl RandomTrack {
         self.grid_distance_m(oldest)
     }
 
+    /// The grid cell index of `distance_m` (clamped at the rail start).
+    fn cell_of(&self, distance_m: f64) -> u64 {
+        ((distance_m - RAIL_START_M) / self.spacing_m)
+            .max(0.0)
+            .floor() as u64
+    }
+
+    /// Whether `distance_m` can be queried now (also after generating forward to it):
+    /// on the rail and not behind the kept history.
+    pub fn serves(&self, distance_m: f64) -> bool {
+        let u = (distance_m - RAIL_START_M) / self.spacing_m;
+        (0.0..1e15).contains(&u) && u.floor() as u64 + self.ring.len() as u64 > self.newest_index
+    }
+
+    /// Whether a query at `distance_m` would generate so far ahead that `keep_m` could
+    /// no longer be queried (the ring would drop its grid cell).
+    pub fn would_forget(&self, distance_m: f64, keep_m: f64) -> bool {
+        let newest = self.newest_index.max(self.cell_of(distance_m) + 1);
+        self.cell_of(keep_m) + self.ring.len() as u64 <= newest
+    }
+
     fn advance(&mut self) {
         let (z0, z1) = self.rng.normal_pair();
         let [l00, l10, l11] = self.noise_factor;
