@@ -8,6 +8,11 @@
 //! decides which input feeds which axle under which track source. Every setter checks
 //! all values of a call before it stores any, so a refused call changes nothing.
 //!
+//! A coach either steps itself ([`Coach::new`], [`Coach::step`]: exact discrete steps)
+//! or is integrated by a host in continuous time ([`Coach::new_continuous`]: continuous
+//! states, derivatives, time events, exact Jacobians; see [`continuous`]). Both share
+//! everything else: parameters, inputs, track sources, lifecycle, saved states.
+//!
 //! ```
 //! use railride::coach::{Coach, Input, IntegerParameter, Observable, Parameter};
 //! use railride::model::parts::Bogie;
@@ -28,11 +33,16 @@
 //! # Ok::<(), railride::Error>(())
 //! ```
 
+pub mod continuous;
 mod partials;
 pub mod quantities;
 pub mod state;
 mod track;
 
+pub use continuous::{
+    ContinuousDependencies, ContinuousState, EventUpdate, Known, N_STATES as N_CONTINUOUS_STATES,
+    Unknown,
+};
 pub use partials::Dependencies;
 pub use quantities::{ComfortOutput, Input, IntegerParameter, Observable, Parameter};
 pub use state::{CoachState, Frame};
@@ -42,6 +52,7 @@ use crate::error::Error;
 use crate::model::matrices::{N_AXLES, Vehicle};
 use crate::model::params::{PARAMETERS, VehicleParams};
 use crate::model::parts::Axle;
+use crate::model::points::Point;
 use crate::ride::RideDrive;
 use crate::sim::Simulator;
 use crate::sim::system::NY;
@@ -129,6 +140,9 @@ pub struct Coach {
     drive: RideDrive,
     experiment: Experiment,
     lifecycle: Lifecycle,
+    /// The part that only a coach in continuous time has (its host integrates the
+    /// states): `None` for a stepping coach.
+    continuous: Option<Box<continuous::ContinuousPart>>,
 }
 
 impl Default for Coach {
@@ -167,6 +181,7 @@ impl Coach {
             drive,
             experiment: Experiment::default(),
             lifecycle: Lifecycle::Configuring,
+            continuous: None,
         }
     }
 
@@ -260,6 +275,9 @@ impl Coach {
                 }
             }
             self.unsettle();
+        }
+        if let Some(part) = &mut self.continuous {
+            part.invalidate();
         }
         Ok(())
     }
@@ -429,6 +447,7 @@ impl Coach {
     /// the simulator, before settling.
     fn place_on_track(&mut self) -> Result<(), Error> {
         self.drive = self.track.drive(&self.params)?;
+        self.reset_continuous();
         match self.track.source {
             TrackSourceKind::Axles => {
                 for (j, v) in self.axle_heights_m.iter().enumerate() {
@@ -459,6 +478,7 @@ impl Coach {
         }
         self.experiment = Experiment { start_s, stop_s };
         self.sim.set_time_s(start_s);
+        self.reset_continuous();
         Ok(())
     }
 
@@ -474,6 +494,7 @@ impl Coach {
         self.enter_initialization();
         self.refresh()?;
         self.sim.set_time_s(self.experiment.start_s);
+        self.reset_continuous();
         self.lifecycle = Lifecycle::Running;
         Ok(())
     }
@@ -486,6 +507,13 @@ impl Coach {
     /// One exact step of `step_s` from `from_s`, which must be the coach's time (to 1e-9
     /// relative); a step must not pass the stop time.
     pub fn step(&mut self, from_s: f64, step_s: f64) -> Result<(), Error> {
+        if self.continuous.is_some() {
+            return Err(Error::Argument(
+                "this coach is in continuous time: its host integrates the states, it \
+                 does not step"
+                    .into(),
+            ));
+        }
         check_finite("currentCommunicationPoint", from_s)?;
         let now = self.sim.time_s();
         if (from_s - now).abs() > 1e-9 * now.abs().max(1.0) {
@@ -512,17 +540,36 @@ impl Coach {
     /// All simulator outputs now (see [`crate::sim::Output`]), after [`Self::refresh`].
     pub fn outputs(&mut self) -> Result<&[f64; NY], Error> {
         self.refresh()?;
+        if self.continuous.is_some() {
+            return self.continuous_outputs();
+        }
         Ok(self.sim.outputs())
     }
 
     /// One computed quantity now, after [`Self::refresh`].
     pub fn observe(&mut self, q: Observable) -> Result<f64, Error> {
-        self.refresh()?;
+        if self.continuous.is_some() {
+            self.outputs()?;
+        } else {
+            self.refresh()?;
+        }
         Ok(self.observed(q))
     }
 
-    /// One computed quantity from the current data (call [`Self::refresh`] first).
+    /// One computed quantity from the current data (call [`Self::outputs`] first: in
+    /// continuous time it computes the heights under the axles, which can fail).
     pub fn observed(&mut self, q: Observable) -> f64 {
+        if self.continuous.is_some() {
+            return match q {
+                Observable::Sim(o) => self.continuous_outputs().map_or(f64::NAN, |y| y[o.index()]),
+                Observable::Distance => self.drive.distance_m(),
+                Observable::AppliedHeight(a) => self.sim.inputs().linear[a.index()],
+                Observable::Comfort(what, point) => {
+                    let k = Point::ALL.iter().position(|p| *p == point).unwrap_or(0);
+                    self.continuous_comfort(what, k)
+                }
+            };
+        }
         match q {
             Observable::Sim(o) => self.sim.outputs()[o.index()],
             Observable::Distance => self.drive.distance_m(),

@@ -7,24 +7,33 @@
 //!      8     2  format version (little endian), currently 2
 //!     10     1  the caller's state byte (the FMI 2.0 layer: its state machine's state),
 //!               which also says where the coach was in its life
-//!     11     1  flags: bit 0 = stop time defined
+//!     11     1  flags: bit 0 = stop time defined, bit 1 = a continuous-time block
+//!               follows the ride drive (a coach whose host integrates its states)
 //!     12     4  number of f64 values that follow (little endian)
 //!     16  8*n  the values, little endian, in `CoachState::floats` order
 //!   16+8n    4  length m of the ride-drive block (little endian)
 //!   20+8n    m  the ride drive: track source with its state (the random rail's
 //!               generator and kept history, the profile's delay line), distance,
 //!               comfort statistics ([`RideDrive::to_bytes`], tagged and checked)
-//! 20+8n+m    8  FNV-1a 64 checksum of all bytes before it
+//!            (bit 1 only) 4 bytes length k, then k bytes: the continuous-time part
+//!               ([`crate::coach::continuous`]: comfort integrals and completed blocks,
+//!               the random rail's kept copy, the last completed step's time)
+//! end - 8    8  FNV-1a 64 checksum of all bytes before it
 //! ```
 //!
 //! Compatibility: this is the layout railride has written since format version 2 (its
 //! first FMU with track sources), byte for byte, so a state serialized by an earlier
 //! release of that format restores bit for bit. Version 1 (no track source, no comfort
 //! statistics) is refused with its version named: its instance could not continue a
-//! track-driven ride. Values are stored bit for bit, so a restore is exact.
+//! track-driven ride. Values are stored bit for bit, so a restore is exact. The
+//! continuous-time block came with Model Exchange; a stepping coach never writes it, so
+//! its bytes did not change, and a reader of an earlier release refuses a state with it
+//! (unknown flag) rather than misreading it.
 
 use super::quantities::{Input, IntegerParameter, Parameter, SPEED_RANGE_M_PER_S};
 use super::{Coach, Experiment, Lifecycle, Ramp, TrackParams};
+use crate::coach::continuous::ContinuousPart;
+use crate::coach::continuous::ContinuousSaved;
 use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
 use crate::model::params::{N_PARAMETERS, PARAMETERS, VehicleParams};
@@ -76,6 +85,8 @@ pub struct CoachState {
     pub axle_heights_m: [f64; N_AXLES],
     /// Track source state, distance, comfort statistics.
     pub drive: RideDrive,
+    /// The continuous-time part, for a coach whose host integrates its states.
+    pub continuous: Option<ContinuousSaved>,
 }
 
 fn bad(why: impl std::fmt::Display) -> Error {
@@ -110,17 +121,22 @@ impl CoachState {
     /// The bytes of this state in `frame`.
     pub fn encode(&self, frame: Frame) -> Vec<u8> {
         let drive = self.drive.to_bytes();
+        let continuous = self.continuous.as_ref().map(ContinuousSaved::to_bytes);
         let mut out = Vec::with_capacity(FIXED_SIZE + drive.len());
         out.extend_from_slice(&frame.magic);
         out.extend_from_slice(&VERSION.to_le_bytes());
         out.push(frame.state);
-        out.push(u8::from(self.stop_time_s.is_some()));
+        out.push(u8::from(self.stop_time_s.is_some()) | u8::from(continuous.is_some()) << 1);
         out.extend_from_slice(&(N_FLOATS as u32).to_le_bytes());
         for x in self.floats() {
             out.extend_from_slice(&x.to_le_bytes());
         }
         out.extend_from_slice(&(drive.len() as u32).to_le_bytes());
         out.extend_from_slice(&drive);
+        if let Some(block) = continuous {
+            out.extend_from_slice(&(block.len() as u32).to_le_bytes());
+            out.extend_from_slice(&block);
+        }
         let sum = fnv1a(&out);
         out.extend_from_slice(&sum.to_le_bytes());
         out
@@ -163,23 +179,49 @@ impl CoachState {
                 .try_into()
                 .expect("4 bytes"),
         ) as usize;
-        if bytes.len() != FIXED_SIZE + m {
+        let flags = bytes[11];
+        if flags > 3 {
+            return Err(bad(format!("unknown flags {flags:#x}")));
+        }
+        let drive_end = floats_end + 4 + m;
+        // with bit 1 the continuous-time block follows the drive, with its length
+        let k = if flags & 2 == 0 {
+            None
+        } else {
+            bytes
+                .get(drive_end..drive_end + 4)
+                .map(|b| u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize)
+                .filter(|k| *k <= bytes.len())
+        };
+        let expected = match (flags & 2 == 0, k) {
+            (true, _) => Some(FIXED_SIZE + m),
+            (false, Some(k)) => Some(FIXED_SIZE + m + 4 + k),
+            (false, None) => None,
+        };
+        if expected != Some(bytes.len()) {
             return Err(bad(format!(
-                "{} bytes, a ride-drive block of {m} bytes makes {}",
+                "{} bytes, a ride-drive block of {m} bytes{} makes {}",
                 bytes.len(),
-                FIXED_SIZE + m
+                if flags & 2 == 0 {
+                    ""
+                } else {
+                    " and a continuous-time block"
+                },
+                expected.map_or("more".to_string(), |n| n.to_string())
             )));
         }
         let (body, sum) = bytes.split_at(bytes.len() - 8);
         if fnv1a(body) != u64::from_le_bytes(sum.try_into().expect("8 bytes")) {
             return Err(bad("checksum mismatch (corrupt data)"));
         }
-        let drive = RideDrive::from_bytes(&body[floats_end + 4..]).map_err(bad)?;
+        let drive = RideDrive::from_bytes(&body[floats_end + 4..drive_end]).map_err(bad)?;
+        let continuous = match k {
+            None => None,
+            Some(_) => Some(
+                ContinuousSaved::from_bytes(&body[drive_end + 4..], drive.source()).map_err(bad)?,
+            ),
+        };
         let state_byte = bytes[10];
-        let flags = bytes[11];
-        if flags > 1 {
-            return Err(bad(format!("unknown flags {flags:#x}")));
-        }
         let f: Vec<f64> = body[HEADER..floats_end]
             .chunks_exact(8)
             .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
@@ -289,6 +331,7 @@ impl CoachState {
             leading,
             axle_heights_m,
             drive,
+            continuous,
         };
         Ok((decoded, state_byte))
     }
@@ -306,6 +349,11 @@ impl Coach {
                 .drive(&self.params)
                 .unwrap_or_else(|_| self.drive.clone()),
         };
+        let continuous = self.continuous.as_ref().map(|part| match self.lifecycle {
+            Lifecycle::Running | Lifecycle::Initializing { at_rest: true } => part.saved(),
+            // before the run the part is started afresh with the drive
+            _ => ContinuousPart::new(self.experiment.start_s, drive.axles().offsets_m()[3]).saved(),
+        });
         CoachState {
             params: self.params.clone(),
             speed_m_per_s: self.speed_m_per_s,
@@ -316,6 +364,7 @@ impl Coach {
             leading: self.leading,
             axle_heights_m: self.axle_heights_m,
             drive,
+            continuous,
         }
     }
 
@@ -338,6 +387,10 @@ impl Coach {
         self.leading = saved.leading;
         self.axle_heights_m = saved.axle_heights_m;
         self.drive = saved.drive.clone();
+        self.continuous = saved
+            .continuous
+            .as_ref()
+            .map(|c| Box::new(ContinuousPart::restored(c)));
         self.lifecycle = match lifecycle {
             Lifecycle::Initializing { .. } => Lifecycle::Initializing { at_rest: false },
             other => other,

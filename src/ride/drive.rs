@@ -73,6 +73,17 @@ impl RideDrive {
         self.distance_m
     }
 
+    /// Sets the distance of the carbody centre \[m\]: a host that integrates it as a
+    /// continuous state (the coach in continuous time).
+    pub(crate) fn set_distance_m(&mut self, distance_m: f64) {
+        self.distance_m = distance_m;
+    }
+
+    /// The track source, to query and record (the coach in continuous time).
+    pub(crate) fn source_mut(&mut self) -> &mut TrackSource {
+        &mut self.source
+    }
+
     /// The statistics at C, B1, B2 (`None` before the first step).
     pub fn comfort(&self) -> Option<&[ComfortStatistics; 3]> {
         self.comfort.as_ref()
