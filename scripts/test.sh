@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The whole test suite, from a fresh clone: Python hosts into .venv, the FMU, then every
-# Rust test (unit, integration, host tests, doc tests) in release mode.
-# Needs python3 (venv) and gcc; valgrind, binutils and libclang are installed by
+# The whole test suite, from a fresh clone, in release mode: the system packages, the
+# Python hosts in .venv, the FMU, then both tiers in one cargo run: the fast tier (the
+# railride crate's unit, integration and doc tests, the fuzzer at the README's 100,000
+# sequences; fmu-build's drift tests) and the hosts tier (hosts/: the packaged FMU in
+# fmpy, the fmi crate and C hosts under valgrind, the examples). docs/testing.md.
+# Needs python3 (venv) and gcc; valgrind, binutils, g++ and libclang are installed by
 # scripts/system-deps.sh when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,8 +13,10 @@ python_venv=".venv"
 if [ ! -x "$python_venv/bin/python" ]; then
     python3 -m venv "$python_venv"
 fi
-"$python_venv/bin/python" -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+"$python_venv/bin/python" -m pip install --quiet --disable-pip-version-check -r hosts/tests/python/requirements.txt
 export RAILRIDE_PYTHON="$PWD/$python_venv/bin/python"
-# The host tests load target/fmu/railride.fmu: build and validate it first.
+# The hosts tier loads target/fmu/railride.fmu: build and validate it first.
 cargo run --release -p fmu-build
+# Plain `cargo test` fuzzes 2,000 call sequences; the README's figure is 100,000.
+export RAILRIDE_FUZZ_CASES="${RAILRIDE_FUZZ_CASES:-100000}"
 cargo test --workspace --release "$@"

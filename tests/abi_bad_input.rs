@@ -1051,7 +1051,7 @@ fn check(api: &Api, c: &Case, state: Handle, reference: &[Vec<u64>; 4]) {
 
 #[test]
 fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
-    let (api, dir) = library();
+    let api = library();
     let helper = Instance::new(&api);
     drive(&helper, At::Stepping);
     let mut state: C = std::ptr::null_mut();
@@ -1113,12 +1113,11 @@ fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
     // SAFETY: the helper's state, freed once.
     ok(unsafe { (api.free_state)(helper.c, &mut state) }, "free");
     drop(helper);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn every_function_with_a_null_instance_is_refused_and_touches_no_other_instance() {
-    let (api, dir) = library();
+    let api = library();
     let mut i = Instance::new(&api);
     drive(&i, At::Stepping);
     let mut state: C = std::ptr::null_mut();
@@ -1150,7 +1149,7 @@ fn every_function_with_a_null_instance_is_refused_and_touches_no_other_instance(
     ok(unsafe { (api.free_state)(i.c, &mut state) }, "free");
     // the table names every exported function that takes an instance
     // SAFETY: railride's library, only symbols looked up.
-    let lib = unsafe { libloading::Library::new(dir.join("railride.so")) }.unwrap();
+    let lib = unsafe { libloading::Library::new(cdylib()) }.unwrap();
     for f in Function::all() {
         // SAFETY: only the address is taken.
         let sym = unsafe { lib.get::<*const c_void>(f.c_name().as_bytes()) };
@@ -1165,14 +1164,13 @@ fn every_function_with_a_null_instance_is_refused_and_touches_no_other_instance(
     println!("NULL instance: {n} functions refused");
     common::figures::check_readme("functions refused with a NULL instance", n as u64);
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// fmi2Instantiate with bad arguments: NULL and a log line where a logger exists; odd
 /// resource locations are not needed by this FMU and give the ordinary instance.
 #[test]
 fn instantiate_refuses_bad_arguments_and_ignores_odd_resource_locations() {
-    let (api, dir) = library();
+    let api = library();
     let guid = CString::new(railride::fmi::variables::guid()).unwrap();
     let log: Box<Log> = Box::new(std::sync::Mutex::new(Vec::new()));
     // SAFETY: see tests/common/abi.rs on the logger.
@@ -1321,5 +1319,4 @@ fn instantiate_refuses_bad_arguments_and_ignores_odd_resource_locations() {
         rows.len(),
         odd.len()
     );
-    let _ = std::fs::remove_dir_all(dir);
 }

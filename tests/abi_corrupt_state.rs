@@ -65,7 +65,7 @@ fn as_c(b: &[u8]) -> Vec<c_char> {
 
 #[test]
 fn damaged_serialized_states_are_refused_and_change_nothing() {
-    let (api, dir) = library();
+    let api = library();
     let reference = {
         let i = Instance::in_state(&api, State::StepComplete);
         run(&i, 0, 300)
@@ -254,7 +254,6 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
     );
     common::figures::check_readme("damaged serialized states refused", damaged.len() as u64);
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// Well-formed records (checksum recomputed) with values no fmi2SetReal or
@@ -262,7 +261,7 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
 /// by searching for distinctive values, not taken from the format.
 #[test]
 fn sealed_states_with_impossible_values_are_refused() {
-    let (api, dir) = library();
+    let api = library();
     let i = Instance::new(&api);
     let eta = table()
         .iter()
@@ -337,5 +336,4 @@ fn sealed_states_with_impossible_values_are_refused() {
         assert_eq!((api.free_state)(i.c, &mut slot), 0);
     }
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }

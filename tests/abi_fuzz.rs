@@ -10,8 +10,9 @@
 //! value read (all variables, output derivatives, directional derivatives, the time) is
 //! compared bit for bit.
 //!
-//! Regular run: 100,000 sequences on two threads. Long run:
-//! `RAILRIDE_FUZZ_CASES=500000 cargo test --release --test abi_fuzz -- --nocapture`.
+//! Plain `cargo test` (the fast tier): 2,000 sequences on two threads. scripts/test.sh:
+//! the 100,000 of the README's "Reliability" table (`RAILRIDE_FUZZ_CASES=100000`). Long
+//! run: `RAILRIDE_FUZZ_CASES=500000 cargo test --release --test abi_fuzz -- --nocapture`.
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
 mod common;
@@ -25,8 +26,10 @@ use railride::fmi2::machine::{Function, State};
 use std::ffi::{c_char, c_int};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 
-/// Sequences in the regular run (`RAILRIDE_FUZZ_CASES` overrides).
-pub const REGULAR_SEQUENCES: usize = 100_000;
+/// Sequences of plain `cargo test` (`RAILRIDE_FUZZ_CASES` overrides).
+pub const FAST_SEQUENCES: usize = 2_000;
+/// Sequences of the README's figure, which scripts/test.sh runs.
+pub const DOCUMENTED_SEQUENCES: usize = 100_000;
 const OK: c_int = 0;
 const DISCARD: c_int = 2;
 const SLOTS: usize = 2;
@@ -781,12 +784,12 @@ fn cases() -> usize {
     std::env::var("RAILRIDE_FUZZ_CASES")
         .ok()
         .and_then(|s| s.replace('_', "").parse().ok())
-        .unwrap_or(REGULAR_SEQUENCES)
+        .unwrap_or(FAST_SEQUENCES)
 }
 
 #[test]
 fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
-    let (api, dir) = library();
+    let api = library();
     let tables = Tables::new();
     let total = cases();
     let threads = 2;
@@ -877,8 +880,7 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
         started.elapsed().as_secs_f64()
     );
     assert!(n >= total, "{n} of {total} sequences ran");
-    if total >= REGULAR_SEQUENCES {
+    if total >= DOCUMENTED_SEQUENCES {
         common::figures::check_readme("fuzzed call sequences", n as u64);
     }
-    let _ = std::fs::remove_dir_all(dir);
 }

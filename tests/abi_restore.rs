@@ -14,7 +14,7 @@ use railride::model::parts::Axle;
 
 #[test]
 fn a_state_saved_before_exit_restores_to_the_same_start() {
-    let (api, dir) = library();
+    let api = library();
     let all: Vec<u32> = table()
         .iter()
         .filter(|v| v.var_type == railride::fmi::variables::VarType::Real)
@@ -47,7 +47,6 @@ fn a_state_saved_before_exit_restores_to_the_same_start() {
         y.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
     };
     assert_eq!(start(true), start(false));
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// Regression: after fmi2SetInteger of `track.source` before initialization, the saved
@@ -56,7 +55,7 @@ fn a_state_saved_before_exit_restores_to_the_same_start() {
 #[test]
 fn a_state_saved_after_changing_the_track_source_restores() {
     use railride::fmi::variables::VarType;
-    let (api, dir) = library();
+    let api = library();
     let vars = table();
     let Some(source) = vars
         .iter()
@@ -94,5 +93,4 @@ fn a_state_saved_after_changing_the_track_source_restores() {
         y.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
     };
     assert_eq!(run(true), run(false));
-    let _ = std::fs::remove_dir_all(dir);
 }

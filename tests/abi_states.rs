@@ -17,7 +17,7 @@ use std::ffi::c_char;
 
 #[test]
 fn every_function_in_every_reachable_state_follows_the_legality_table() {
-    let (api, dir) = library();
+    let api = library();
     let reachable = [
         State::Instantiated,
         State::InitializationMode,
@@ -54,12 +54,11 @@ fn every_function_in_every_reachable_state_follows_the_legality_table() {
     // SAFETY: the state is live and freed once.
     assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, 0);
     drop(saver);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn corrupt_serialized_states_are_rejected_and_change_nothing() {
-    let (api, dir) = library();
+    let api = library();
     let a = Instance::in_state(&api, State::StepComplete);
     let outputs: Vec<u32> = table()
         .iter()
@@ -111,12 +110,11 @@ fn corrupt_serialized_states_are_rejected_and_change_nothing() {
         assert_eq!((api.free_state)(a.c, &mut state), 0);
     }
     drop(a);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn many_instances_on_many_threads_equal_running_them_one_after_another() {
-    let (api, dir) = library();
+    let api = library();
     let outputs: Vec<u32> = table()
         .iter()
         .filter(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
@@ -176,12 +174,11 @@ fn many_instances_on_many_threads_equal_running_them_one_after_another() {
             "results differ"
         );
     }
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn debug_logging_switches_the_declared_categories() {
-    let (api, dir) = library();
+    let api = library();
     let i = Instance::in_state(&api, State::StepComplete);
     let zeta = vr(Binding::Parameter(Parameter::ZetaC));
     let mut r = 0.0;
@@ -222,5 +219,4 @@ fn debug_logging_switches_the_declared_categories() {
         assert_eq!((api.set_debug_logging)(i.c, 1, 2, std::ptr::null()), ERROR);
     }
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }

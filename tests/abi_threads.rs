@@ -72,7 +72,7 @@ fn step(r: &mut Run, k: usize, all: &[u32], inputs: &[(u32, Binding)]) {
 
 #[test]
 fn sixty_four_instances_on_eight_threads_equal_running_them_one_after_another() {
-    let (api, dir) = library();
+    let api = library();
     let vars = table();
     let all: Vec<u32> = vars
         .iter()
@@ -164,5 +164,4 @@ fn sixty_four_instances_on_eight_threads_equal_running_them_one_after_another() 
         cell[0] <= THREADS && cell[1] <= INSTANCES,
         "README claims {cell:?}"
     );
-    let _ = std::fs::remove_dir_all(dir);
 }

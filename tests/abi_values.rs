@@ -60,7 +60,7 @@ fn last_error(i: &Instance) -> String {
 
 #[test]
 fn rejected_values_are_not_stored_and_a_restore_gives_the_untouched_run() {
-    let (api, dir) = library();
+    let api = library();
     let reference = {
         let i = Instance::in_state(&api, State::StepComplete);
         run(&i, 0, 400)
@@ -182,12 +182,11 @@ fn rejected_values_are_not_stored_and_a_restore_gives_the_untouched_run() {
     // SAFETY: live state, freed once.
     assert_eq!(unsafe { (api.free_state)(i.c, &mut saved) }, 0);
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn invalid_parameters_are_named_with_their_range() {
-    let (api, dir) = library();
+    let api = library();
     // one parameter on its own: refused when set
     let i = Instance::in_state(&api, State::Instantiated);
     let mass = vr_named("carbody.mass");
@@ -223,12 +222,11 @@ fn invalid_parameters_are_named_with_their_range() {
         assert_eq!(v, 3.5);
     }
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn input_derivatives_ramp_the_input_until_a_new_value_is_set() {
-    let (api, dir) = library();
+    let api = library();
     let i = Instance::in_state(&api, State::StepComplete);
     let eta = vr(Binding::Input(Input::AxleHeight(Axle::A1)));
     let mut v = 0.0;
@@ -250,12 +248,11 @@ fn input_derivatives_ramp_the_input_until_a_new_value_is_set() {
         assert!(last_error(&i).contains("order 2"));
     }
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn output_derivatives_match_differences_of_tiny_steps() {
-    let (api, dir) = library();
+    let api = library();
     let i = Instance::in_state(&api, State::StepComplete);
     run(&i, 0, 300);
     let out = outputs();
@@ -299,7 +296,6 @@ fn output_derivatives_match_differences_of_tiny_steps() {
         );
     }
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// `track.source` and `track.seed` through fmi2SetInteger / fmi2GetInteger: values
@@ -308,7 +304,7 @@ fn output_derivatives_match_differences_of_tiny_steps() {
 /// are refused after initialization.
 #[test]
 fn integer_variables_through_the_c_abi() {
-    let (api, dir) = library();
+    let api = library();
     // fmi2GetInteger is legal from initialization mode on (FMI 2.0 state table)
     let i = Instance::in_state(&api, State::InitializationMode);
     let (source, seed) = (
@@ -360,7 +356,6 @@ fn integer_variables_through_the_c_abi() {
         );
     }
     drop(i);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// A tolerance is information, not a warning (a master such as OMSimulator counts every
@@ -369,7 +364,7 @@ fn integer_variables_through_the_c_abi() {
 /// default apart from errors) it logs nothing at all.
 #[test]
 fn a_tolerance_is_noted_not_warned() {
-    let (api, dir) = library();
+    let api = library();
     for logging_on in [true, false] {
         let i = Instance::new(&api);
         // SAFETY: a live instance; with nCategories 0 the categories pointer is not read.
@@ -395,5 +390,4 @@ fn a_tolerance_is_noted_not_warned() {
             assert!(log.is_empty(), "{log:?}");
         }
     }
-    let _ = std::fs::remove_dir_all(dir);
 }

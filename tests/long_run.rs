@@ -29,7 +29,7 @@ fn ten_million_steps_stay_at_the_static_equilibrium() {
     let rhs = m.input_stiffness * nalgebra::SVector::<f64, 4>::from(eta);
     let exact = m.stiffness.lu().solve(&rhs).unwrap();
 
-    let (api, dir) = library();
+    let api = library();
     let i = Instance::in_state(&api, State::InitializationMode);
     let eta_vr: Vec<u32> = Axle::ALL
         .iter()
@@ -101,5 +101,4 @@ fn ten_million_steps_stay_at_the_static_equilibrium() {
     if steps >= REGULAR_STEPS {
         common::figures::check_readme("steps without drift", steps as u64);
     }
-    let _ = std::fs::remove_dir_all(dir);
 }

@@ -17,7 +17,7 @@ Both routes give the FMU ramps (first-order hold): fmpy passes the slope of its 
 table with each value (`set_input_derivatives=True`), the FMU ramps the trailing axles
 between the delayed heights at the two ends of each step. At a constant speed and with
 the CSV sampled on the communication grid they are then the same piecewise-linear rail,
-and the outputs agree to about 1e-8 of their rms (tests/examples.rs asserts 1e-7). What
+and the outputs agree to about 1e-8 of their rms (hosts/tests/examples.rs asserts 1e-7). What
 is left is arithmetic, not physics: the master delays in time, t - (d_1 - d_j) / V, the
 FMU in the distance it accumulates step by step, and the table is shifted by 1e-6 of a
 step (below).

@@ -10,7 +10,7 @@ leaves its static start) and the FMU's comfort indices as JSON.
 
 The rms of a stationary ride approaches the frequency-domain sigma_w of
 `railride comfort --speed-kmh 250 --zeta 0.15`, within the statistical scatter of a
-finite record (tests/examples.rs checks it against the library's `rms_relative_std`).
+finite record (hosts/tests/examples.rs checks it against the library's `rms_relative_std`).
 """
 import argparse
 import json

@@ -279,7 +279,7 @@ fn external_track_through_the_axle_inputs_and_the_profile_input_agree() {
     let dir = scratch("external-track");
     let csv = dir.join("track.csv");
     // The CSV written by the library (`railride track`), then read by the example.
-    run(Command::new(env!("CARGO_BIN_EXE_railride"))
+    run(Command::new(railride_bin())
         .args([
             "track",
             "--speed-kmh",

@@ -1,4 +1,4 @@
-//! The C host (tests/c/host.c): compiled with `gcc -std=c11 -Wall -Wextra -Werror
+//! The C host (hosts/tests/c/host.c): compiled with `gcc -std=c11 -Wall -Wextra -Werror
 //! -pedantic` against fmpy's official FMI 2.0 headers and the generated
 //! include/railride.h, run on the library of the packaged FMU under valgrind: no
 //! errors, nothing lost. Also `nm -D`: the library exports exactly the 34 FMI functions.

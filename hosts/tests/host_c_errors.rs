@@ -1,4 +1,4 @@
-//! The error paths from C (tests/c/host_errors.c), compiled with `gcc -std=c11 -Wall
+//! The error paths from C (hosts/tests/c/host_errors.c), compiled with `gcc -std=c11 -Wall
 //! -Wextra -Werror -pedantic` against fmpy's official FMI 2.0 headers and
 //! include/railride.h, run under valgrind on the packaged library: failed
 //! instantiations, bad calls, corrupt serialized states, calls and frees in the Error

@@ -35,7 +35,7 @@ fn run_fmpy(
     run_fmpy_mode(name, t, eta, step, if ramps { "ramps" } else { "simulate" })
 }
 
-/// As [`run_fmpy`] with any MODE of tests/python/host_fmpy.py.
+/// As [`run_fmpy`] with any MODE of hosts/tests/python/host_fmpy.py.
 fn run_fmpy_mode(
     name: &str,
     t: &[f64],
@@ -46,7 +46,7 @@ fn run_fmpy_mode(
     let dir = scratch(name);
     let (input, output) = (dir.join("input.csv"), dir.join("output.csv"));
     write_inputs(&input, t, eta);
-    let script = root().join("tests/python/host_fmpy.py");
+    let script = hosts_dir().join("tests/python/host_fmpy.py");
     let out = Command::new(python())
         .arg(script)
         .arg(fmu_path())

@@ -1,11 +1,12 @@
-//! The C ABI loaded with libloading from the packaged FMU, for the ABI tests.
+//! The C ABI loaded with libloading, for the ABI tests: from the cdylib that `cargo test`
+//! builds beside the test (crate-type `["cdylib", "rlib"]`), the same code that
+//! `fmu-build` packages into the FMU, so these tests need no packaged FMU.
 //!
 //! The logger: stable Rust cannot define a variadic function, so the test logger takes
 //! the five fixed arguments plus one more. On x86-64 System V the first variadic
 //! argument (a pointer) is passed in the sixth integer register, exactly where a sixth
 //! fixed argument goes, and the FMU always calls the logger as (..., "%s", text).
 
-use super::{extract, scratch};
 use railride::coach::{Input, Observable, Parameter};
 use railride::fmi::variables::{Binding, guid, table};
 use railride::fmi2::machine::{Function, State};
@@ -213,11 +214,29 @@ impl Drop for Instance<'_> {
     }
 }
 
-/// The library of the packaged FMU, loaded, and the scratch directory it is in.
-pub fn library() -> (Api, std::path::PathBuf) {
-    let dir = scratch("abi-states");
-    let lib = extract("binaries/linux64/railride.so", &dir);
-    (load(&lib), dir)
+/// railride's cdylib of this build, `target/<profile>/deps/librailride.so`, beside the
+/// running test. Cargo compiles the library target once with both crate types
+/// (`["cdylib", "rlib"]`) before it links the integration tests against the rlib, so
+/// this is always the build the test binary itself contains. (Not the copy in
+/// `target/<profile>/`: cargo refreshes that only when the library itself is built, as
+/// `fmu-build` does, not when it is built for the tests.)
+pub fn cdylib() -> std::path::PathBuf {
+    let exe = std::env::current_exe().expect("the test knows its executable");
+    let lib = exe
+        .parent()
+        .expect("the test runs from target/<profile>/deps")
+        .join("librailride.so");
+    assert!(
+        lib.is_file(),
+        "{} is missing: cargo builds it with the tests (crate-type cdylib)",
+        lib.display()
+    );
+    lib
+}
+
+/// railride's C ABI, loaded from [`cdylib`].
+pub fn library() -> Api {
+    load(&cdylib())
 }
 
 /// Calls `f` on `i` with harmless arguments; `state` is a valid saved state.

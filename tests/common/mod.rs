@@ -1,5 +1,6 @@
-//! Shared by the integration tests: the independent frequency response, the packaged
-//! FMU and the host tools. A missing tool or FMU is a failure, never a skip.
+//! Shared by the integration tests of both tiers: the independent frequency response,
+//! the C ABI from the cdylib (`abi`), the README's figures and scratch directories. The
+//! hosts tier (`hosts/tests/common`) adds the packaged FMU and the host tools.
 #![allow(dead_code)]
 
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
@@ -78,50 +79,14 @@ pub fn amplitude(t: &[f64], y: &[f64], omega: f64) -> f64 {
     c[0].hypot(c[1])
 }
 
+/// The repository root, from either tier: the fast tier's manifest directory is the
+/// root, the hosts tier's (`hosts/`) lies inside it.
 pub fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// The packaged FMU (built by `cargo run --release -p fmu-build`, which
-/// scripts/test.sh runs before the tests).
-pub fn fmu_path() -> PathBuf {
-    let target = std::env::var("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| root().join("target"));
-    let fmu = target.join("fmu").join("railride.fmu");
-    assert!(
-        fmu.is_file(),
-        "{} is missing: run `cargo run --release -p fmu-build` first (scripts/test.sh does)",
-        fmu.display()
-    );
-    let built = std::fs::metadata(&fmu).unwrap().modified().unwrap();
-    if let Some(newer) = newest_source(&root().join("src")).filter(|(t, _)| *t > built) {
-        panic!(
-            "{} is older than {}: run `cargo run --release -p fmu-build` (scripts/test.sh does)",
-            fmu.display(),
-            newer.1.display()
-        );
-    }
-    fmu
-}
-
-/// The most recently modified file under `dir`.
-fn newest_source(dir: &Path) -> Option<(std::time::SystemTime, PathBuf)> {
-    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
-    for entry in std::fs::read_dir(dir).ok()?.flatten() {
-        let path = entry.path();
-        let candidate = if path.is_dir() {
-            newest_source(&path)
-        } else {
-            entry.metadata().ok()?.modified().ok().map(|t| (t, path))
-        };
-        if let Some(c) = candidate
-            && newest.as_ref().is_none_or(|n| c.0 > n.0)
-        {
-            newest = Some(c);
-        }
-    }
-    newest
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .find(|d| d.join("hosts").join("Cargo.toml").is_file())
+        .expect("the tests run inside the railride repository")
+        .to_path_buf()
 }
 
 /// A fresh scratch directory for one test (unique per call: tests run in parallel).
@@ -132,39 +97,6 @@ pub fn scratch(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
-}
-
-/// Extracts one entry of the FMU into `dir`, returning its path.
-pub fn extract(entry: &str, dir: &Path) -> PathBuf {
-    let file = std::fs::File::open(fmu_path()).unwrap();
-    let mut zip = zip::ZipArchive::new(file).unwrap();
-    let mut e = zip.by_name(entry).unwrap();
-    let out = dir.join(Path::new(entry).file_name().unwrap());
-    let mut f = std::fs::File::create(&out).unwrap();
-    std::io::copy(&mut e, &mut f).unwrap();
-    out
-}
-
-/// The Python with fmpy (scripts/test.sh exports RAILRIDE_PYTHON).
-pub fn python() -> String {
-    std::env::var("RAILRIDE_PYTHON").expect(
-        "RAILRIDE_PYTHON is not set: run the tests with scripts/test.sh, which installs fmpy \
-         into .venv and exports it",
-    )
-}
-
-/// Where fmpy keeps the official FMI 2.0 headers.
-pub fn fmpy_dir() -> PathBuf {
-    let out = std::process::Command::new(python())
-        .args(["-c", "import fmpy,os;print(os.path.dirname(fmpy.__file__))"])
-        .output()
-        .expect("RAILRIDE_PYTHON runs");
-    assert!(
-        out.status.success(),
-        "fmpy is not importable: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    PathBuf::from(String::from_utf8(out.stdout).unwrap().trim())
 }
 
 /// A deterministic "recorded" irregularity profile along the track [m] at spacing
@@ -191,74 +123,4 @@ pub fn interpolate(profile: &[f64], ds_m: f64, s_m: f64) -> f64 {
     let i = x.floor() as usize;
     let f = x - i as f64;
     profile[i] * (1.0 - f) + profile[i + 1] * f
-}
-
-/// Compiles the C host `tests/c/<source>` into `exe` with `gcc -std=c11 -Wall -Wextra
-/// -Werror -pedantic` against fmpy's official FMI 2.0 headers and include/railride.h.
-pub fn compile_c_host(source: &str, exe: &Path) {
-    let headers = fmpy_dir().join("c-code");
-    assert!(
-        headers.join("fmi2Functions.h").is_file(),
-        "fmpy ships no FMI 2.0 headers"
-    );
-    let gcc = std::process::Command::new("gcc")
-        .args([
-            "-std=c11",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-pedantic",
-            "-g",
-            "-O1",
-        ])
-        .arg("-I")
-        .arg(&headers)
-        .arg("-I")
-        .arg(root().join("include"))
-        .arg(root().join("tests/c").join(source))
-        .arg("-o")
-        .arg(exe)
-        .args(["-ldl", "-lm"])
-        .output()
-        .expect("gcc is installed");
-    assert!(
-        gcc.status.success(),
-        "gcc: {}",
-        String::from_utf8_lossy(&gcc.stderr)
-    );
-}
-
-/// Runs `exe` with `args` under valgrind memcheck and checks that it succeeded, that the
-/// host's own closing line says `, 0 failed`, that valgrind saw 0 errors and that nothing
-/// was definitely, indirectly or possibly lost. Returns (stdout, stderr).
-pub fn run_under_valgrind(exe: &Path, args: &[String]) -> (String, String) {
-    let out = std::process::Command::new("valgrind")
-        .args([
-            "--error-exitcode=1",
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite,indirect,possible",
-            "--show-leak-kinds=definite,indirect,possible",
-        ])
-        .arg(exe)
-        .args(args)
-        .output()
-        .expect("valgrind is installed");
-    let (stdout, stderr) = (
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    );
-    assert!(
-        out.status.success(),
-        "{} failed:\n{stdout}\n{stderr}",
-        exe.display()
-    );
-    assert!(stdout.contains(", 0 failed"), "{stdout}");
-    assert!(stderr.contains("ERROR SUMMARY: 0 errors"), "{stderr}");
-    for kind in ["definitely lost", "indirectly lost", "possibly lost"] {
-        assert!(
-            stderr.contains(&format!("{kind}: 0 bytes")) || !stderr.contains(kind),
-            "{kind}:\n{stderr}"
-        );
-    }
-    (stdout, stderr)
 }

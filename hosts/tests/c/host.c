@@ -1,4 +1,4 @@
-/* A plain C11 FMI 2.0 co-simulation host for railride (tests/host_c.rs runs it under
+/* A plain C11 FMI 2.0 co-simulation host for railride (hosts/tests/host_c.rs runs it under
  * valgrind). It includes the official FMI 2.0 headers and the generated railride.h, so
  * the generated declarations must agree with the standard's; it loads the library with
  * dlopen, runs two instances, saves, serializes and restores states, exercises error

@@ -1,4 +1,4 @@
-/* The error paths of railride from plain C11, for valgrind (tests/host_c_errors.rs):
+/* The error paths of railride from plain C11, for valgrind (hosts/tests/host_c_errors.rs):
  * failed instantiations, every kind of bad call, corrupt serialized states (every
  * truncation, every byte flipped, extensions), calls in the Error state, recovery, and
  * freeing instances and states in the Error state. valgrind must see no invalid access,

@@ -1,4 +1,4 @@
-"""Runs railride.fmu in fmpy for the Rust host test (tests/host_fmpy.rs).
+"""Runs railride.fmu in fmpy for the Rust host test (hosts/tests/host_fmpy.rs).
 
 usage: host_fmpy.py FMU INPUT_CSV OUTPUT_CSV STOP_TIME STEP_SIZE MODE
 
