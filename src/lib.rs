@@ -24,15 +24,20 @@
 //! # Ok::<(), railride::Error>(())
 //! ```
 #![deny(missing_docs)]
-// The C ABI (fmi2::abi) is the one place allowed to use `unsafe`.
+// The C ABIs (fmi2::abi, fmi3::abi and their shared helpers in c_abi) are the only
+// places allowed to use `unsafe`.
 #![deny(unsafe_code)]
 
+// The C-ABI helpers both FMI layers share: the one panic guard, handles, pointer checks.
+#[allow(unsafe_code)]
+mod c_abi;
 pub mod coach;
 pub mod comfort;
 pub mod error;
 pub mod filters;
 pub mod fmi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod frf;
 pub mod model;
 pub mod optimize;

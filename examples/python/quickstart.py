@@ -6,7 +6,12 @@ EN 12299 W_ab-weighted vertical accelerations at the carbody centre C and above 
 bogies B1, B2, and prints their rms (after the first seconds, while the suspension
 leaves its static start) and the FMU's comfort indices as JSON.
 
-    python examples/python/quickstart.py [--fmu target/fmu/railride.fmu] [--out quickstart.png]
+    python examples/python/quickstart.py [--fmi 3] [--fmu FMU] [--out quickstart.png]
+
+It runs with either FMU: `--fmi 2` (default) takes target/fmu/railride.fmu, `--fmi 3`
+target/fmu/railride-fmi3.fmu, and `--fmu` any railride FMU (fmpy reads its FMI version
+from the model description; the report says which it was). Both give the same numbers,
+bit for bit: they are one library.
 
 The rms of a stationary ride approaches the frequency-domain sigma_w of
 `railride comfort --speed-kmh 250 --zeta 0.15`, within the statistical scatter of a
@@ -29,7 +34,8 @@ POINTS = ["C", "B1", "B2"]
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmu", default=os.path.join(ROOT, "target", "fmu", "railride.fmu"))
+    parser.add_argument("--fmi", choices=["2", "3"], default="2", help="which FMU of target/fmu")
+    parser.add_argument("--fmu", help="an FMU file (overrides --fmi)")
     parser.add_argument("--speed-kmh", type=float, default=250.0)
     parser.add_argument("--zeta", type=float, default=0.15, help="secondary damping ratio zeta_c")
     parser.add_argument("--duration", type=float, default=60.0, help="ride length [s]")
@@ -38,6 +44,9 @@ def main():
     parser.add_argument("--seed", type=int, default=1, help="seed of the random rail")
     parser.add_argument("--out", default="quickstart.png", help="figure (.png, .svg, .pdf)")
     args = parser.parse_args()
+    if args.fmu is None:
+        name = "railride.fmu" if args.fmi == "2" else "railride-fmi3.fmu"
+        args.fmu = os.path.join(ROOT, "target", "fmu", name)
 
     md = read_model_description(args.fmu)
     names = {v.name for v in md.modelVariables}
@@ -78,6 +87,7 @@ def main():
     fig.savefig(args.out)
 
     report = {
+        "fmi_version": md.fmiVersion,
         "speed_kmh": args.speed_kmh,
         "zeta_c": args.zeta,
         "seed": args.seed,

@@ -1,17 +1,18 @@
-//! `cargo run --release -p fmu-build`: builds the release library, regenerates
-//! modelDescription.xml, the C header and the documentation, zips
-//! `target/fmu/railride.fmu`, and validates what it wrote before reporting success.
+//! `cargo run --release -p fmu-build`: builds the release library, regenerates the
+//! model descriptions, the C headers and the documentation, zips
+//! `target/fmu/railride.fmu` (FMI 2.0) and `target/fmu/railride-fmi3.fmu` (FMI 3.0)
+//! around the same library, and validates what it wrote before reporting success.
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 use fmu_build::{
-    FMI2_FUNCTIONS, HEADER_PATH, MODEL_DESCRIPTION_PATH, documentation, header, markdown,
-    model_description, workspace_root, xml,
+    FMI2_FUNCTIONS, HEADER_PATH, MODEL_DESCRIPTION_PATH, documentation, fmi3, header, markdown,
+    model_description, workspace_root, xml, xml3,
 };
 use railride::fmi::MODEL_IDENTIFIER;
-use railride::fmi::variables::{guid, table};
+use railride::fmi::variables::{guid, instantiation_token, table, table_with_time};
 
 type Result<T> = std::result::Result<T, String>;
 
@@ -58,9 +59,8 @@ fn zip_fmu(fmu: &Path, files: &[(String, Vec<u8>)]) -> Result<()> {
     Ok(())
 }
 
-/// Re-reads the FMU: the entries, the model description against the table, and the
-/// exported symbols of the library.
-fn validate(fmu: &Path, expected: &[(String, Vec<u8>)]) -> Result<()> {
+/// Re-reads an FMU: every entry as written and nothing else.
+fn check_entries(fmu: &Path, expected: &[(String, Vec<u8>)]) -> Result<()> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("reading the FMU: {e}"))?;
     for (name, bytes) in expected {
@@ -82,6 +82,32 @@ fn validate(fmu: &Path, expected: &[(String, Vec<u8>)]) -> Result<()> {
             expected.len()
         ));
     }
+    Ok(())
+}
+
+/// The host platform's library exports every function in `functions`.
+fn check_exports(lib: &[u8], functions: &[&str]) -> Result<()> {
+    let path = std::env::temp_dir().join(format!("railride-fmu-build-{}.so", std::process::id()));
+    std::fs::write(&path, lib).map_err(|e| e.to_string())?;
+    let nm = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&path)
+        .output()
+        .map_err(|e| format!("cannot run nm to check the exported symbols: {e}"));
+    let _ = std::fs::remove_file(&path);
+    let symbols = String::from_utf8_lossy(&nm?.stdout).into_owned();
+    for f in functions {
+        if !symbols.lines().any(|l| l.ends_with(&format!(" T {f}"))) {
+            return Err(format!("the library does not export {f}"));
+        }
+    }
+    Ok(())
+}
+
+/// Re-reads the FMI 2.0 FMU: the entries, the model description against the table, and
+/// the exported symbols of the host platform's library.
+fn validate(fmu: &Path, expected: &[(String, Vec<u8>)], lib: &[u8]) -> Result<()> {
+    check_entries(fmu, expected)?;
     let text = String::from_utf8(expected[0].1.clone()).map_err(|e| e.to_string())?;
     let md = xml::parse(&text).map_err(|e| format!("modelDescription.xml does not parse: {e}"))?;
     let vars = table();
@@ -100,21 +126,75 @@ fn validate(fmu: &Path, expected: &[(String, Vec<u8>)]) -> Result<()> {
     if md.model_structure.outputs.unknowns.len() != n_outputs {
         return Err("ModelStructure/Outputs does not list every output".into());
     }
-    let lib = std::env::temp_dir().join(format!("railride-fmu-build-{}.so", std::process::id()));
-    std::fs::write(&lib, &expected[1].1).map_err(|e| e.to_string())?;
-    let nm = Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(&lib)
-        .output()
-        .map_err(|e| format!("cannot run nm to check the exported symbols: {e}"));
-    let _ = std::fs::remove_file(&lib);
-    let symbols = String::from_utf8_lossy(&nm?.stdout).into_owned();
-    for f in FMI2_FUNCTIONS {
-        if !symbols.lines().any(|l| l.ends_with(&format!(" T {f}"))) {
-            return Err(format!("the library does not export {f}"));
+    check_exports(lib, &FMI2_FUNCTIONS)
+}
+
+/// Re-reads the FMI 3.0 FMU likewise.
+fn validate_fmi3(fmu: &Path, expected: &[(String, Vec<u8>)], lib: &[u8]) -> Result<()> {
+    check_entries(fmu, expected)?;
+    let text = String::from_utf8(expected[0].1.clone()).map_err(|e| e.to_string())?;
+    let md = xml3::parse(&text)
+        .map_err(|e| format!("the FMI 3.0 modelDescription.xml does not parse: {e}"))?;
+    let vars = table_with_time();
+    if md.instantiation_token != instantiation_token()
+        || md.model_variables.variables.len() != vars.len()
+    {
+        return Err("the FMI 3.0 modelDescription.xml does not match the variable table".into());
+    }
+    for (sv, v) in md.model_variables.variables.iter().zip(&vars) {
+        if sv.common().name != v.name || sv.common().value_reference != v.vr {
+            return Err(format!(
+                "variable {} is {} in the XML",
+                v.name,
+                sv.common().name
+            ));
         }
     }
-    Ok(())
+    check_exports(lib, &fmi3::FUNCTIONS)
+}
+
+/// One platform's build of the library and the folder each FMI version keeps it in.
+/// Both FMUs carry the same binary: it exports the fmi2 and the fmi3 functions.
+struct PlatformBinary {
+    /// FMI 2.0's platform folder (`linux64`).
+    fmi2_platform: &'static str,
+    /// FMI 3.0's platform tuple (`x86_64-linux`).
+    fmi3_platform: &'static str,
+    /// The library's file name (`railride.so`).
+    file_name: String,
+    bytes: Vec<u8>,
+}
+
+/// The binaries the FMUs carry: the host platform's library (x86-64 Linux).
+fn platform_binaries(lib: &Path) -> Result<Vec<PlatformBinary>> {
+    Ok(vec![PlatformBinary {
+        fmi2_platform: "linux64",
+        fmi3_platform: "x86_64-linux",
+        file_name: format!("{MODEL_IDENTIFIER}.so"),
+        bytes: std::fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?,
+    }])
+}
+
+/// An FMU's entries: the model description, every platform's binary in the folder
+/// `platform` names, the documentation.
+fn entries(
+    md: &str,
+    binaries: &[PlatformBinary],
+    platform: fn(&PlatformBinary) -> &'static str,
+    doc: &str,
+) -> Vec<(String, Vec<u8>)> {
+    let mut files = vec![("modelDescription.xml".to_string(), md.as_bytes().to_vec())];
+    for b in binaries {
+        files.push((
+            format!("binaries/{}/{}", platform(b), b.file_name),
+            b.bytes.clone(),
+        ));
+    }
+    files.push((
+        "documentation/index.html".to_string(),
+        doc.as_bytes().to_vec(),
+    ));
+    files
 }
 
 /// Rewrites the README's generated variable table (when it differs).
@@ -135,38 +215,42 @@ fn refresh_readme(root: &Path) -> Result<()> {
     Ok(())
 }
 
-fn run() -> Result<PathBuf> {
+fn run() -> Result<Vec<PathBuf>> {
     let root = workspace_root();
     let lib = build_library(&root)?;
+    let binaries = platform_binaries(&lib)?;
     let md = model_description();
-    let h = header();
-    let doc = documentation();
+    let md3 = fmi3::model_description();
     write(&root.join(MODEL_DESCRIPTION_PATH), &md)?;
-    write(&root.join(HEADER_PATH), &h)?;
+    write(&root.join(HEADER_PATH), &header())?;
+    write(&root.join(fmi3::MODEL_DESCRIPTION_PATH), &md3)?;
+    write(&root.join(fmi3::HEADER_PATH), &fmi3::header())?;
     refresh_readme(&root)?;
-    let files = vec![
-        ("modelDescription.xml".to_string(), md.into_bytes()),
-        (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-            std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?,
-        ),
-        ("documentation/index.html".to_string(), doc.into_bytes()),
-    ];
     let target = std::env::var("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|_| root.join("target"));
     let dir = target.join("fmu");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let host = &binaries[0].bytes;
+
+    let files = entries(&md, &binaries, |b| b.fmi2_platform, &documentation());
     let fmu = dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
     zip_fmu(&fmu, &files)?;
-    validate(&fmu, &files)?;
-    Ok(fmu)
+    validate(&fmu, &files, host)?;
+
+    let files3 = entries(&md3, &binaries, |b| b.fmi3_platform, &fmi3::documentation());
+    let fmu3 = dir.join(fmi3::FMU_NAME);
+    zip_fmu(&fmu3, &files3)?;
+    validate_fmi3(&fmu3, &files3, host)?;
+    Ok(vec![fmu, fmu3])
 }
 
 fn main() -> ExitCode {
     match run() {
-        Ok(fmu) => {
-            println!("wrote and validated {}", fmu.display());
+        Ok(fmus) => {
+            for fmu in fmus {
+                println!("wrote and validated {}", fmu.display());
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -55,3 +55,30 @@ fn fmu_documentation_has_the_quick_start_the_comfort_index_and_every_variable() 
         );
     }
 }
+
+#[test]
+fn fmi3_documentation_has_the_quick_start_the_decisions_and_every_variable() {
+    let html = fmu_build::fmi3::documentation();
+    for section in [
+        "<h2>Quick start</h2>",
+        "railride-fmi3.fmu",
+        "no intermediate update",
+        "fmi3SetInt64",
+    ] {
+        assert!(
+            html.contains(section),
+            "the FMI 3.0 documentation lacks {section}"
+        );
+    }
+    assert!(
+        !html.contains("fmi2"),
+        "the FMI 3.0 documentation names FMI 2.0 functions"
+    );
+    for v in railride::fmi::variables::table_with_time() {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{} is not documented",
+            v.name
+        );
+    }
+}

@@ -91,6 +91,7 @@ fn quickstart_plots_and_its_rms_match_the_frequency_domain_sigma() {
         bytes.starts_with(b"\x89PNG") && bytes.len() > 20_000,
         "not a PNG figure"
     );
+    assert_eq!(report["fmi_version"], "2.0");
     assert_eq!(num(&report["speed_kmh"]), 250.0);
     let model = ComfortModel::standard(&vehicle());
     check_rms(
@@ -100,6 +101,19 @@ fn quickstart_plots_and_its_rms_match_the_frequency_domain_sigma() {
         num(&report["record_s"]),
         &report["rms_aw"],
     );
+    // the same ride through the FMI 3.0 FMU (the later --fmu wins; the script reads the
+    // FMI version from the model description) gives the same numbers, to the last digit
+    // JSON prints (Python's repr of a float round-trips)
+    let plot3 = dir.join("quickstart3.svg");
+    let report3 = json(&run(python_example("python/quickstart.py")
+        .arg("--fmu")
+        .arg(fmu3_path())
+        .arg("--out")
+        .arg(&plot3)));
+    assert_eq!(report3["fmi_version"], "3.0");
+    assert!(std::fs::read_to_string(&plot3).unwrap().contains("<svg"));
+    assert_eq!(report3["rms_aw"], report["rms_aw"]);
+    assert_eq!(report3["fmu_at_end"], report["fmu_at_end"]);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

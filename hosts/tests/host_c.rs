@@ -1,13 +1,16 @@
-//! The C host (hosts/tests/c/host.c): compiled with `gcc -std=c11 -Wall -Wextra -Werror
-//! -pedantic` against fmpy's official FMI 2.0 headers and the generated
-//! include/railride.h, run on the library of the packaged FMU under valgrind: no
-//! errors, nothing lost. Also `nm -D`: the library exports exactly the 34 FMI functions.
+//! The C hosts (hosts/tests/c/host.c for FMI 2.0, hosts/tests/c/host3.c for FMI 3.0): compiled with
+//! `gcc -std=c11 -Wall -Wextra -Werror -pedantic` against fmpy's official FMI 2.0 and
+//! 3.0 headers and the generated include/railride.h and include/railride_fmi3.h, run on
+//! the library of each packaged FMU under valgrind: no errors, nothing lost. Also
+//! `nm -D`: the library exports exactly the 34 FMI 2.0 functions and the 75 FMI 3.0
+//! functions, and both FMUs carry the same binary.
 
 mod common;
 
 use common::*;
+use railride::coach::IntegerParameter;
 use railride::coach::{Input, Observable, Parameter};
-use railride::fmi::variables::{Binding, guid, table};
+use railride::fmi::variables::{Binding, guid, instantiation_token, table};
 use railride::model::parts::Axle;
 use std::process::Command;
 
@@ -52,7 +55,54 @@ fn c_host_under_valgrind_has_no_errors_and_no_leaks() {
 }
 
 #[test]
-fn the_library_exports_exactly_the_34_fmi2_functions() {
+fn fmi3_c_host_under_valgrind_has_no_errors_and_no_leaks() {
+    let dir = scratch("c-host3");
+    let lib = extract_from(&fmu3_path(), "binaries/x86_64-linux/railride.so", &dir);
+    let exe = dir.join("host3");
+    compile_c_host("host3.c", &exe);
+    let sim_outputs: Vec<u32> = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
+        .map(|v| v.vr)
+        .collect();
+    let args = [
+        lib.display().to_string(),
+        instantiation_token(),
+        vr_of(Binding::Input(Input::AxleHeight(Axle::A1))).to_string(),
+        sim_outputs[0].to_string(),
+        sim_outputs.len().to_string(),
+        vr_of(Binding::Parameter(Parameter::ZetaC)).to_string(),
+        vr_of(Binding::Integer(IntegerParameter::TrackSource)).to_string(),
+    ];
+    let (stdout, stderr) = run_under_valgrind(&exe, &args);
+    assert!(stdout.starts_with("host3: "), "{stdout}");
+    eprintln!(
+        "{stdout}{}",
+        stderr
+            .lines()
+            .filter(|l| l.contains("SUMMARY") || l.contains("lost") || l.contains("reachable"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn both_fmus_carry_the_same_binary() {
+    let dir = scratch("same-binary");
+    let two = std::fs::read(extract("binaries/linux64/railride.so", &dir)).unwrap();
+    let three = std::fs::read(extract_from(
+        &fmu3_path(),
+        "binaries/x86_64-linux/railride.so",
+        &dir,
+    ))
+    .unwrap();
+    assert!(two == three, "the FMUs carry different libraries");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_library_exports_exactly_the_fmi2_and_the_fmi3_functions() {
     let dir = scratch("nm");
     let lib = extract("binaries/linux64/railride.so", &dir);
     let out = Command::new("nm")
@@ -66,17 +116,36 @@ fn the_library_exports_exactly_the_34_fmi2_functions() {
         .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
         .collect();
     exported.sort();
-    let mut expected: Vec<String> = fmu_functions().iter().map(|s| s.to_string()).collect();
+    let mut expected: Vec<String> = fmu_functions()
+        .iter()
+        .map(|s| s.to_string())
+        .chain(fmi3_functions())
+        .collect();
     expected.sort();
     assert_eq!(exported, expected);
     let text = String::from_utf8_lossy(&out.stdout);
-    for f in fmu_functions() {
+    for f in expected.iter() {
         assert!(
             text.lines().any(|l| l.ends_with(&format!(" T {f}"))),
             "{f} is not a text symbol"
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Every function the standard's fmi3Functions.h (fmpy's copy) declares
+/// (`FMI3_Export fmi3XTYPE fmi3X;`), read from the header itself.
+fn fmi3_functions() -> Vec<String> {
+    let header = std::fs::read_to_string(fmpy_dir().join("c-code/fmi3Functions.h")).unwrap();
+    let names: Vec<String> = header
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("FMI3_Export "))
+        .filter_map(|l| l.split_whitespace().nth(1))
+        .filter_map(|n| n.strip_suffix(';'))
+        .map(String::from)
+        .collect();
+    assert_eq!(names.len(), 75, "fmi3Functions.h declares {names:?}");
+    names
 }
 
 /// The 34 names of the FMI 2.0 standard (common and co-simulation functions).

@@ -1,4 +1,5 @@
-//! A second, independent FMI 2.0 host: the `fmi` crate (0.8) imports the packaged FMU,
+//! A second, independent FMI 2.0 and FMI 3.0 host: the `fmi` crate (0.8) imports the
+//! packaged FMUs (the FMI 3.0 one at the end of this file),
 //! parses its model description with its own schema code, instantiates it through its
 //! own bindings (bindgen on the official headers) and runs a co-simulation loop. The
 //! results must equal the library simulator's, and the exact directional derivatives
@@ -148,4 +149,141 @@ fn fmi_crate_directional_derivatives_equal_finite_differences() {
             );
         }
     }
+}
+
+/// The `fmi` crate's FMI 3.0 importer on railride-fmi3.fmu: its own schema code parses
+/// the FMI 3.0 model description, its own bindings instantiate the Co-Simulation
+/// interface; a ride gives the library simulator's results, the variable dependencies
+/// are the model description's, and Model Exchange is refused.
+#[test]
+fn fmi_crate_runs_the_fmi3_fmu_like_the_library() {
+    use fmi::fmi3::import::Fmi3Import;
+    use fmi::fmi3::{CoSimulation as Cs3, Common as Common3, Fmi3Model, GetSet};
+    let dir = scratch("fmi-crate-3");
+    let fmu = without_float_units(&fmu3_path(), &dir);
+    let import: Fmi3Import =
+        fmi::import::from_path(&fmu).expect("the fmi crate imports railride-fmi3.fmu");
+    let md = import.model_description();
+    assert_eq!(md.fmi_version, "3.0");
+    assert_eq!(
+        md.instantiation_token,
+        railride::fmi::variables::instantiation_token()
+    );
+    assert!(import.instantiate_me("me", false, true).is_err());
+    let table = railride::fmi::variables::table();
+    let vr_of = |name: &str| table.iter().find(|v| v.name == name).unwrap().vr;
+    let eta: Vec<u32> = (1..=4).map(|j| vr_of(&format!("track.eta_{j}"))).collect();
+    let force = vr_of("suspension.force_1");
+    let outputs: Vec<u32> = table
+        .iter()
+        .filter(|v| {
+            matches!(
+                v.binding,
+                railride::fmi::variables::Binding::Output(railride::coach::Observable::Sim(_))
+            )
+        })
+        .map(|v| v.vr)
+        .collect();
+
+    let mut inst = import
+        .instantiate_cs("fmi-crate-3", false, true, false, false, &[])
+        .unwrap();
+    inst.enter_initialization_mode(None, 0.0, Some(3.0))
+        .unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let acc_c = vr_of("carbody.acc_C");
+    let deps = inst.get_variable_dependencies(acc_c).unwrap();
+    let n = inst.get_number_of_variable_dependencies(acc_c).unwrap();
+    assert_eq!(deps.len(), n);
+    assert_eq!(n, 9, "the eight inputs and track.eta");
+
+    let h = 1e-3;
+    let mut sim = Simulator::new(vehicle(), ZETA, h).unwrap();
+    sim.settle();
+    let leads = axle_leads_s(&vehicle(), SPEED_M_PER_S);
+    let mut y = vec![0.0; outputs.len()];
+    let mut worst = 0.0f64;
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    for k in 0..3000 {
+        let t = k as f64 * h;
+        let e: Vec<f64> = (0..4)
+            .map(|j| 2e-3 * (9.0 * (t + leads[j])).sin())
+            .collect();
+        let f = if k > 1500 { 5e3 } else { 0.0 };
+        inst.set_float64(&eta, &e).unwrap();
+        inst.set_float64(&[force], &[f]).unwrap();
+        inst.do_step(
+            t,
+            h,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        )
+        .unwrap();
+        assert!(!event && !terminate && !early && last == t + h);
+        inst.get_float64(&outputs, &mut y).unwrap();
+        for (j, ej) in e.iter().enumerate() {
+            sim.set_linear_input(j, *ej);
+        }
+        sim.set_linear_input(4, f);
+        sim.step(h).unwrap();
+        for (a, b) in y.iter().zip(sim.outputs().iter()) {
+            worst = worst.max((a - b).abs() / b.abs().max(1e-12));
+        }
+    }
+    assert!(worst < 1e-12, "fmi crate (FMI 3.0) vs library: {worst}");
+    assert!(y[Output::CarbodyAcceleration(railride::Point::C).index()].abs() > 1e-4);
+    inst.terminate().unwrap();
+    drop(inst);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A copy of the FMI 3.0 FMU in `dir` whose model description has no `unit` and
+/// `displayUnit` attributes on its Float64 variables. fmi-schema 0.8 (the `fmi` crate's
+/// parser) rejects them as unknown attributes of `<Float64>`, though the FMI 3.0 schema
+/// declares both (fmpy validates the unaltered file against it); everything else of the
+/// FMU is untouched.
+fn without_float_units(fmu: &std::path::Path, dir: &std::path::Path) -> std::path::PathBuf {
+    use std::io::{Read, Write};
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let copy = dir.join("railride-fmi3.fmu");
+    let mut out = zip::ZipWriter::new(std::fs::File::create(&copy).unwrap());
+    for k in 0..zip.len() {
+        let mut entry = zip.by_index(k).unwrap();
+        let name = entry.name().unwrap().into_owned();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        if name == "modelDescription.xml" {
+            let text = String::from_utf8(bytes).unwrap();
+            let stripped: String = text
+                .lines()
+                .map(|l| {
+                    if !l.trim_start().starts_with("<Float64 ") {
+                        return format!("{l}\n");
+                    }
+                    let mut l = l.to_string();
+                    for attr in [" unit=\"", " displayUnit=\""] {
+                        if let Some(a) = l.find(attr) {
+                            let end = a + attr.len() + l[a + attr.len()..].find('"').unwrap() + 1;
+                            l.replace_range(a..end, "");
+                        }
+                    }
+                    format!("{l}\n")
+                })
+                .collect();
+            assert!(
+                !stripped
+                    .lines()
+                    .any(|l| l.trim_start().starts_with("<Float64 ") && l.contains(" unit="))
+            );
+            bytes = stripped.into_bytes();
+        }
+        out.start_file(name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        out.write_all(&bytes).unwrap();
+    }
+    out.finish().unwrap();
+    copy
 }

@@ -1,6 +1,8 @@
-//! fmpy as a real FMI 2.0 host: `fmpy validate`, and `simulate_fmu` with harmonic and
-//! recorded track inputs, checked against the library's own routes (the frequency
-//! response by a direct complex solve, and the library simulator driven the same way).
+//! fmpy as a real FMI 2.0 and FMI 3.0 host: `fmpy validate` of both FMUs against their
+//! schemas, and `simulate_fmu` with harmonic and recorded track inputs, checked against
+//! the library's own routes (the frequency response by a direct complex solve, and the
+//! library simulator driven the same way); the FMI 3.0 FMU gives the FMI 2.0 FMU's
+//! results bit for bit.
 
 // Loops over the four axles index several arrays at once.
 #![allow(clippy::needless_range_loop)]
@@ -43,13 +45,25 @@ fn run_fmpy_mode(
     step: f64,
     mode: &str,
 ) -> (Vec<String>, Vec<Vec<f64>>) {
+    run_fmpy_on(&fmu_path(), name, t, eta, step, mode)
+}
+
+/// As [`run_fmpy_mode`] on any FMU.
+fn run_fmpy_on(
+    fmu: &Path,
+    name: &str,
+    t: &[f64],
+    eta: &[[f64; 4]],
+    step: f64,
+    mode: &str,
+) -> (Vec<String>, Vec<Vec<f64>>) {
     let dir = scratch(name);
     let (input, output) = (dir.join("input.csv"), dir.join("output.csv"));
     write_inputs(&input, t, eta);
     let script = hosts_dir().join("tests/python/host_fmpy.py");
     let out = Command::new(python())
         .arg(script)
-        .arg(fmu_path())
+        .arg(fmu)
         .arg(&input)
         .arg(&output)
         .arg(format!("{:e}", t[t.len() - 1]))
@@ -87,17 +101,60 @@ fn output_names() -> Vec<String> {
 
 #[test]
 fn fmpy_validate_finds_no_problems() {
-    let out = Command::new(python())
-        .args(["-m", "fmpy.cli", "validate"])
-        .arg(fmu_path())
-        .output()
-        .expect("RAILRIDE_PYTHON runs");
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success() && text.contains("No problems found"),
-        "{text}{}",
-        String::from_utf8_lossy(&out.stderr)
+    for fmu in [fmu_path(), fmu3_path()] {
+        let out = Command::new(python())
+            .args(["-m", "fmpy.cli", "validate"])
+            .arg(&fmu)
+            .output()
+            .expect("RAILRIDE_PYTHON runs");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success() && text.contains("No problems found"),
+            "{}: {text}{}",
+            fmu.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
+
+#[test]
+fn the_fmi3_fmu_in_fmpy_gives_the_fmi2_results_bit_for_bit() {
+    // harmonic axle inputs (simulate_fmu with an input table, held over each step)
+    let v = vehicle();
+    let leads = axle_leads_s(&v, SPEED_M_PER_S);
+    let h = 1e-3;
+    let t: Vec<f64> = (0..=5_000).map(|k| k as f64 * h).collect();
+    let omega = 2.0 * PI * 3.0;
+    let eta: Vec<[f64; 4]> = t
+        .iter()
+        .map(|tk| std::array::from_fn(|j| 1e-3 * (omega * (tk + leads[j])).sin()))
+        .collect();
+    let two = run_fmpy_on(&fmu_path(), "fmpy2-harmonic", &t, &eta, h, "simulate");
+    let three = run_fmpy_on(&fmu3_path(), "fmpy3-harmonic", &t, &eta, h, "simulate");
+    assert_eq!(two.0, three.0, "the same outputs");
+    assert_eq!(two.1.len(), t.len());
+    assert!(two.1 == three.1, "harmonic inputs: the FMUs differ");
+    // the random rail, 20 s, with the enumeration start value
+    let mode = format!("random:3:{}", 250.0 / 3.6);
+    let t_end = [0.0, 20.0];
+    let two = run_fmpy_on(
+        &fmu_path(),
+        "fmpy2-random",
+        &t_end,
+        &[[0.0; 4]; 2],
+        h,
+        &mode,
     );
+    let three = run_fmpy_on(
+        &fmu3_path(),
+        "fmpy3-random",
+        &t_end,
+        &[[0.0; 4]; 2],
+        h,
+        &mode,
+    );
+    assert_eq!(two.1.len(), 20_001);
+    assert!(two.1 == three.1, "random rail: the FMUs differ");
 }
 
 /// Steady-state amplitude of every output in fmpy at `f_hz` against the frequency

@@ -110,6 +110,29 @@ impl Coach {
     }
 }
 
+impl Coach {
+    /// Adjoint derivative: for each known j, sum_i seed_i * d unknown_i / d known_j (the
+    /// transposed Jacobian times the seed), from the exact columns of
+    /// [`Coach::directional_derivative`].
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[Observable],
+        knowns: &[Input],
+        seeds: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), Error> {
+        for (q, v) in unknowns.iter().zip(seeds) {
+            super::check_finite(&format!("seed of {}", q.name()), *v)?;
+        }
+        let mut column = vec![0.0; unknowns.len()];
+        for (k, dx) in knowns.iter().zip(out.iter_mut()) {
+            self.directional_derivative(unknowns, std::slice::from_ref(k), &[1.0], &mut column)?;
+            *dx = column.iter().zip(seeds).map(|(j, s)| j * s).sum();
+        }
+        Ok(())
+    }
+}
+
 /// Which inputs each observable depends on directly (without integration), under some
 /// track source: the structure of the FMU's outputs. Built for the default vehicle at
 /// `zeta_c`: the non-zero pattern of D, and the damping factors where they change a row

@@ -4,7 +4,9 @@
 //! single source of the model descriptions and the documentation; the names, defaults
 //! and ranges in it come from the coach's quantities ([`crate::coach::quantities`]).
 
+pub(crate) mod model;
 pub(crate) mod names;
+pub mod structure;
 pub(crate) mod track_vars;
 pub mod variables;
 

@@ -188,3 +188,37 @@ pub const LOG_CATEGORIES: [(&str, &str); 4] = [
          tolerance of fmi2SetupExperiment is not used: every step is exact)",
     ),
 ];
+
+/// The position of the log category `name` in [`LOG_CATEGORIES`], or the error that
+/// lists the declared ones.
+pub fn category_index(name: &str) -> Result<usize, crate::fmi::FmiError> {
+    LOG_CATEGORIES
+        .iter()
+        .position(|(n, _)| *n == name)
+        .ok_or_else(|| {
+            crate::fmi::FmiError(format!(
+                "unknown log category `{name}`: this FMU declares {}",
+                LOG_CATEGORIES.map(|(n, _)| n).join(", ")
+            ))
+        })
+}
+
+/// How the FMI 3.0 model description words what the shared descriptions say in FMI 2.0
+/// terms (the FMI 2.0 model description keeps its words): each pair is (FMI 2.0 text,
+/// FMI 3.0 text). FMI 3.0 has no input derivatives for Co-Simulation, so a ramped input
+/// becomes a held one.
+pub const FMI3_WORDING: [(&str, &str); 3] = [
+    (
+        "held over a step or ramped with its derivative (fmi2SetRealInputDerivatives)",
+        "held over each communication step",
+    ),
+    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+    ("fmi2OK", "fmi3OK"),
+];
+
+/// `text` in FMI 3.0 terms ([`FMI3_WORDING`]).
+pub fn fmi3_wording(text: &str) -> String {
+    FMI3_WORDING
+        .iter()
+        .fold(text.to_string(), |t, (from, to)| t.replace(from, to))
+}

@@ -14,11 +14,22 @@ use crate::sim::Output;
 use crate::snapshot::Fnv1a;
 
 use super::names::describe_output;
-pub use super::names::{LOG_CATEGORIES, UNITS, UnitDef};
+pub use super::names::{FMI3_WORDING, LOG_CATEGORIES, UNITS, UnitDef, fmi3_wording};
 
 /// The GUID checked by `fmi2Instantiate`; derived from the table so that any change of
 /// the interface changes it (see [`guid`]).
 pub fn guid() -> String {
+    token("railride")
+}
+
+/// The instantiation token checked by `fmi3InstantiateCoSimulation`: the same hash of
+/// the table as [`guid`], salted with the FMI version, so that the two FMUs' tokens
+/// differ and each changes with the interface.
+pub fn instantiation_token() -> String {
+    token("railride-fmi3")
+}
+
+fn token(salt: &str) -> String {
     // FNV-1a over everything a host relies on: order, names, causality, units, starts.
     let mut h = Fnv1a::default();
     let feed = |h: &mut Fnv1a, s: &str| {
@@ -33,7 +44,7 @@ pub fn guid() -> String {
         feed(&mut h, &format!("{:?}", v.var_type));
     }
     let a = h.finish();
-    feed(&mut h, "railride");
+    feed(&mut h, salt);
     let b = h.finish();
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
@@ -54,6 +65,8 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// The independent variable, time (declared by the FMI 3.0 FMU only).
+    Independent,
 }
 
 impl Causality {
@@ -63,6 +76,7 @@ impl Causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Independent => "independent",
         }
     }
 }
@@ -133,6 +147,8 @@ pub enum Binding {
     Input(Input),
     /// Something the coach computes.
     Output(Observable),
+    /// The coach's time (the FMI 3.0 FMU's independent variable).
+    Time,
 }
 
 impl Binding {
@@ -150,6 +166,7 @@ impl Binding {
             Binding::Parameter(_) | Binding::Integer(_) => Causality::Parameter,
             Binding::Input(_) => Causality::Input,
             Binding::Output(_) => Causality::Output,
+            Binding::Time => Causality::Independent,
         }
     }
 
@@ -158,7 +175,7 @@ impl Binding {
             Binding::Parameter(p) if p.tunable() => Variability::Tunable,
             Binding::Parameter(_) | Binding::Integer(_) => Variability::Fixed,
             Binding::Output(q) if q.discrete() => Variability::Discrete,
-            Binding::Input(_) | Binding::Output(_) => Variability::Continuous,
+            Binding::Input(_) | Binding::Output(_) | Binding::Time => Variability::Continuous,
         }
     }
 
@@ -168,6 +185,7 @@ impl Binding {
             Binding::Integer(p) => p.name().into(),
             Binding::Input(i) => i.name().into(),
             Binding::Output(q) => q.name(),
+            Binding::Time => "time".into(),
         }
     }
 
@@ -176,7 +194,7 @@ impl Binding {
             Binding::Parameter(p) => Some(p.default_value()),
             Binding::Integer(p) => Some(f64::from(p.default_value())),
             Binding::Input(i) => Some(i.start_value()),
-            Binding::Output(_) => None,
+            Binding::Output(_) | Binding::Time => None,
         }
     }
 
@@ -185,7 +203,7 @@ impl Binding {
             Binding::Parameter(p) => Some(p.range()),
             Binding::Integer(p) => Some(p.range()),
             Binding::Input(i) => Some(i.range()),
-            Binding::Output(_) => None,
+            Binding::Output(_) | Binding::Time => None,
         }
     }
 }
@@ -315,6 +333,30 @@ pub fn table() -> Vec<Variable> {
         ));
     }
     super::track_vars::push_track_and_comfort(&mut entries);
+    variables(entries)
+}
+
+/// [`table`] and, after its last variable, the independent variable `time` [s], which
+/// FMI 3.0 hosts expect declared (FMI 2.0 declares none): the FMI 3.0 FMU's variables,
+/// with the same value references for all the others.
+pub fn table_with_time() -> Vec<Variable> {
+    let mut t = table();
+    // no unit: the FMI 2.0 model description, which shares UNITS, declares no seconds
+    let time = Entry::new(
+        Binding::Time,
+        "",
+        None,
+        "Simulation time (the independent variable)",
+    );
+    let first = t.len() as u32;
+    t.extend(variables(vec![time]).into_iter().map(|mut v| {
+        v.vr += first;
+        v
+    }));
+    t
+}
+
+fn variables(entries: Vec<Entry>) -> Vec<Variable> {
     entries
         .into_iter()
         .enumerate()

@@ -5,6 +5,8 @@
 
 #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
 pub mod abi;
+#[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+pub mod abi3;
 pub mod figures;
 
 use nalgebra::{Complex, DMatrix, DVector};

@@ -15,13 +15,23 @@ pub fn hosts_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The packaged FMU (built by `cargo run --release -p fmu-build`, which
+/// The packaged FMI 2.0 FMU (built by `cargo run --release -p fmu-build`, which
 /// scripts/test.sh runs before the tests).
 pub fn fmu_path() -> PathBuf {
+    fmu_file("railride.fmu")
+}
+
+/// The packaged FMI 3.0 FMU.
+pub fn fmu3_path() -> PathBuf {
+    fmu_file("railride-fmi3.fmu")
+}
+
+/// A packaged FMU of target/fmu, checked to be newer than the sources.
+pub fn fmu_file(name: &str) -> PathBuf {
     let target = std::env::var("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|_| root().join("target"));
-    let fmu = target.join("fmu").join("railride.fmu");
+    let fmu = target.join("fmu").join(name);
     assert!(
         fmu.is_file(),
         "{} is missing: run `cargo run --release -p fmu-build` first (scripts/test.sh does)",
@@ -86,9 +96,14 @@ pub fn railride_bin() -> PathBuf {
     bin
 }
 
-/// Extracts one entry of the FMU into `dir`, returning its path.
+/// Extracts one entry of the FMI 2.0 FMU into `dir`, returning its path.
 pub fn extract(entry: &str, dir: &Path) -> PathBuf {
-    let file = std::fs::File::open(fmu_path()).unwrap();
+    extract_from(&fmu_path(), entry, dir)
+}
+
+/// Extracts one entry of `fmu` into `dir`, returning its path.
+pub fn extract_from(fmu: &Path, entry: &str, dir: &Path) -> PathBuf {
+    let file = std::fs::File::open(fmu).unwrap();
     let mut zip = zip::ZipArchive::new(file).unwrap();
     let mut e = zip.by_name(entry).unwrap();
     let out = dir.join(Path::new(entry).file_name().unwrap());
@@ -105,7 +120,7 @@ pub fn python() -> String {
     )
 }
 
-/// Where fmpy keeps the official FMI 2.0 headers.
+/// Where fmpy keeps the official FMI 2.0 and 3.0 headers (`c-code/`) and schemas.
 pub fn fmpy_dir() -> PathBuf {
     let out = std::process::Command::new(python())
         .args(["-c", "import fmpy,os;print(os.path.dirname(fmpy.__file__))"])

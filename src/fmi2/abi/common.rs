@@ -36,24 +36,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::SetDebugLogging, |comp| {
-            let names = slice(categories, n_categories, "categories")?;
-            let mut chosen = Vec::with_capacity(names.len());
-            for name in names {
-                if name.is_null() {
-                    return Err(FmiError("a category name is NULL".into()));
-                }
-                let name = CStr::from_ptr(*name).to_string_lossy();
-                let index = LOG_CATEGORIES
-                    .iter()
-                    .position(|(n, _)| *n == name)
-                    .ok_or_else(|| {
-                        FmiError(format!(
-                            "unknown log category `{name}`: this FMU declares {}",
-                            LOG_CATEGORIES.map(|(n, _)| n).join(", ")
-                        ))
-                    })?;
-                chosen.push(index);
-            }
+            let chosen = log_categories(categories, n_categories)?;
             let on = logging_on != 0;
             if chosen.is_empty() {
                 comp.categories = [on; LOG_CATEGORIES.len()];

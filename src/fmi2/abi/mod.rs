@@ -3,12 +3,18 @@
 //! three functions without an instance). This is the only module with `unsafe`.
 //!
 //! Handles (instances and saved FMU states) are created by `into_handle` and destroyed
-//! by `from_handle`, nowhere else. The host's variadic logger is always called with
+//! by `from_handle` (in `crate::c_abi`, shared with the FMI 3.0 ABI, as are the panic
+//! guard `dispatch` and the saved states), nowhere else. The host's variadic logger is
+//! always called with
 //! the format `"%s"` and the message as its argument.
 #![allow(non_snake_case, non_camel_case_types)]
 
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::c_abi::{
+    Guarded, c_string, dispatch, free_state, from_handle, guarded, into_handle, log_categories,
+    out, slice, slice_mut, store_state,
+};
 
 use crate::fmi::FmiError;
 use crate::fmi::variables::{LOG_CATEGORIES, guid};
@@ -72,8 +78,8 @@ pub struct fmi2CallbackFunctions {
 
 const OK: fmi2Status = 0;
 const DISCARD: fmi2Status = 2;
-const ERROR: fmi2Status = 3;
-const FATAL: fmi2Status = 4;
+const ERROR: fmi2Status = crate::c_abi::ERROR;
+const FATAL: fmi2Status = crate::c_abi::FATAL;
 const CO_SIMULATION: fmi2Type = 1;
 const LOG_ERROR: usize = 0;
 const LOG_CALLS: usize = 2;
@@ -91,16 +97,6 @@ struct Component {
     categories: [bool; LOG_CATEGORIES.len()],
     machine: State,
     model: Model,
-}
-
-/// A saved FMU state: the encoded bytes (pointer-free by construction).
-struct SavedState {
-    magic: u64,
-    bytes: Vec<u8>,
-}
-
-fn c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', " ")).unwrap_or_default()
 }
 
 /// Calls the host logger with "%s" and `message`.
@@ -139,22 +135,6 @@ impl Component {
     }
 }
 
-fn into_handle<T>(b: Box<T>) -> *mut c_void {
-    Box::into_raw(b).cast()
-}
-
-/// # Safety
-/// `p` must come from [`into_handle`] with the same `T` and not have been freed.
-unsafe fn from_handle<T>(p: *mut c_void) -> Box<T> {
-    // SAFETY: guaranteed by the caller.
-    unsafe { Box::from_raw(p.cast::<T>()) }
-}
-
-/// The one place that catches panics: `None` if `body` panicked.
-fn guarded<R>(body: impl FnOnce() -> R) -> Option<R> {
-    catch_unwind(AssertUnwindSafe(body)).ok()
-}
-
 /// # Safety
 /// `c` must be NULL or a live handle from `fmi2Instantiate`.
 unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
@@ -167,20 +147,45 @@ unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
     (comp.magic == COMPONENT_MAGIC).then_some(comp)
 }
 
+/// What a handle that is not one of this layer's states is told.
+const FOREIGN_STATE: &str = "the FMU state is not one of this FMU's states";
+
 /// # Safety
 /// `s` must be NULL or a live handle from this library's FMU-state functions.
-unsafe fn saved_state<'a>(s: fmi2FMUstate) -> Result<&'a mut SavedState, FmiError> {
-    if s.is_null() {
-        return Err(FmiError("the FMU state is NULL".into()));
+unsafe fn saved_state<'a>(s: fmi2FMUstate) -> Result<&'a mut crate::c_abi::SavedState, FmiError> {
+    // SAFETY: forwarded contract.
+    unsafe { crate::c_abi::saved_state(s, STATE_MAGIC, FOREIGN_STATE) }
+}
+
+impl Guarded for Component {
+    type Function = Function;
+
+    fn c_name(f: Function) -> String {
+        f.c_name()
     }
-    // SAFETY: as for `component`.
-    let st = unsafe { &mut *s.cast::<SavedState>() };
-    if st.magic != STATE_MAGIC {
-        return Err(FmiError(
-            "the FMU state is not one of this FMU's states".into(),
-        ));
+
+    fn log_call(&self, f: Function) {
+        if self.categories[LOG_CALLS] {
+            self.log(OK, LOG_CALLS, &f.c_name());
+        }
     }
-    Ok(st)
+
+    fn refusal(&self, f: Function) -> Option<String> {
+        (!f.allowed_in(self.machine))
+            .then(|| format!("{} is not allowed in state {:?}", f.c_name(), self.machine))
+    }
+
+    fn fail(&mut self, message: &str) {
+        self.log(ERROR, LOG_ERROR, message);
+        if self.machine != State::Fatal {
+            self.machine = State::Error;
+        }
+    }
+
+    fn fatal(&mut self, message: &str) {
+        self.machine = State::Fatal;
+        self.log(FATAL, LOG_ERROR, message);
+    }
 }
 
 /// Checks the handle and the state machine, runs `body` under the panic guard and turns
@@ -194,81 +199,10 @@ unsafe fn with_component(
     body: impl FnOnce(&mut Component) -> Result<fmi2Status, FmiError>,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    let Some(comp) = (unsafe { component(c) }) else {
-        return ERROR;
-    };
-    if comp.categories[LOG_CALLS] {
-        comp.log(OK, LOG_CALLS, &f.c_name());
+    match unsafe { component(c) } {
+        Some(comp) => dispatch(comp, f, body),
+        None => ERROR,
     }
-    if !f.allowed_in(comp.machine) {
-        let msg = format!("{} is not allowed in state {:?}", f.c_name(), comp.machine);
-        comp.log(ERROR, LOG_ERROR, &msg);
-        if comp.machine != State::Fatal {
-            comp.machine = State::Error;
-        }
-        return ERROR;
-    }
-    match guarded(|| body(&mut *comp)) {
-        Some(Ok(status)) => status,
-        Some(Err(e)) => {
-            comp.log(ERROR, LOG_ERROR, &format!("{}: {e}", f.c_name()));
-            if comp.machine != State::Fatal {
-                comp.machine = State::Error;
-            }
-            ERROR
-        }
-        None => {
-            comp.machine = State::Fatal;
-            comp.log(
-                FATAL,
-                LOG_ERROR,
-                &format!("{}: internal error (panic)", f.c_name()),
-            );
-            FATAL
-        }
-    }
-}
-
-/// # Safety
-/// `p` must be NULL or point to `n` readable `T`.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], FmiError> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(FmiError(format!("{what} is NULL but its length is {n}")));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(FmiError(format!("length {n} of {what} is impossible")));
-    }
-    // SAFETY: non-null, length checked against the address space; readable by contract.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// # Safety
-/// `p` must be NULL or point to `n` writable `T`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], FmiError> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(FmiError(format!("{what} is NULL but its length is {n}")));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(FmiError(format!("length {n} of {what} is impossible")));
-    }
-    // SAFETY: as for `slice`, writable by contract.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// # Safety
-/// `p` must be NULL or point to a writable `T`.
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, FmiError> {
-    if p.is_null() {
-        return Err(FmiError(format!("{what} is NULL")));
-    }
-    // SAFETY: non-null and writable by contract.
-    Ok(unsafe { &mut *p })
 }
 
 fn only_reals(vrs: &[fmi2ValueReference], kind: &str) -> Result<fmi2Status, FmiError> {

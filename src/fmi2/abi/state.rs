@@ -19,14 +19,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         with_component(c, Function::GetFMUstate, |comp| {
             let slot = out(fmu_state, "FMUstate")?;
             let bytes = comp.model.save(comp.machine);
-            if slot.is_null() {
-                *slot = into_handle(Box::new(SavedState {
-                    magic: STATE_MAGIC,
-                    bytes,
-                }));
-            } else {
-                saved_state(*slot)?.bytes = bytes;
-            }
+            store_state(slot, STATE_MAGIC, FOREIGN_STATE, bytes)?;
             Ok(OK)
         })
     }
@@ -60,13 +53,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::FreeFMUstate, |_| {
-            let slot = out(fmu_state, "FMUstate")?;
-            if slot.is_null() {
-                return Ok(OK);
-            }
-            saved_state(*slot)?.magic = 0;
-            drop(from_handle::<SavedState>(*slot));
-            *slot = std::ptr::null_mut();
+            free_state(out(fmu_state, "FMUstate")?, STATE_MAGIC, FOREIGN_STATE)?;
             Ok(OK)
         })
     }
@@ -143,15 +130,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             let src = slice(serialized_state, size, "serializedState")?;
             let bytes: Vec<u8> = src.iter().map(|b| *b as u8).collect();
             decode_state(&bytes)?;
-            let slot = out(fmu_state, "FMUstate")?;
-            if slot.is_null() {
-                *slot = into_handle(Box::new(SavedState {
-                    magic: STATE_MAGIC,
-                    bytes,
-                }));
-            } else {
-                saved_state(*slot)?.bytes = bytes;
-            }
+            store_state(
+                out(fmu_state, "FMUstate")?,
+                STATE_MAGIC,
+                FOREIGN_STATE,
+                bytes,
+            )?;
             Ok(OK)
         })
     }

@@ -1,0 +1,233 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="railride" instantiationToken="{0887cdcd-b33b-b85f-1bbe-8009451f019f}" description="Vertical ride comfort of a railway coach: flexible carbody on two bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2" version="0.1.0" license="MIT OR Apache-2.0" generationTool="railride fmu-build" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="railride" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+    <Unit name="rad.m">
+      <BaseUnit m="1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="TrackSource">
+      <Item name="axles" value="1" description="four inputs track.eta_1..4, one per axle"/>
+      <Item name="profile" value="2" description="one input track.eta at the leading axle, delayed to the others by distance"/>
+      <Item name="harmonic" value="3" description="internal rail eta_0 cos(2 pi s / Lambda)"/>
+      <Item name="random" value="4" description="internal random ORE B176 rail (track.A, track.seed)"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Rejected calls and values, with the reason (on unless switched off)"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logCalls" description="Every FMI function call, for debugging a master"/>
+    <Category name="logInfo" description="Notes that need no action, logged with status fmi3OK (for example that the tolerance of fmi3EnterInitializationMode is not used: every step is exact)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="carbody.mass" valueReference="0" description="m_c, carbody mass (parameter file key carbody_mass_kg)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="34000"/>
+    <Float64 name="carbody.pitch_inertia" valueReference="1" description="J_c, carbody pitch inertia about its centre (parameter file key carbody_pitch_inertia_kg_m2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="1960000"/>
+    <Float64 name="carbody.length" valueReference="2" description="L_c, carbody length (parameter file key carbody_length_m)" causality="parameter" variability="fixed" initial="exact" unit="m" start="26"/>
+    <Float64 name="carbody.bending_stiffness" valueReference="3" description="EI, vertical bending stiffness of the carbody beam (parameter file key carbody_bending_stiffness_n_m2)" causality="parameter" variability="fixed" initial="exact" unit="N.m2" start="3020000000"/>
+    <Float64 name="carbody.bending.modal_mass" valueReference="4" description="m_mc, modal mass of the first vertical bending mode (parameter file key bending_modal_mass_kg)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="35200"/>
+    <Float64 name="carbody.bending.modal_stiffness" valueReference="5" description="k_mc, modal stiffness of the first vertical bending mode (parameter file key bending_modal_stiffness_n_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="89000000"/>
+    <Float64 name="carbody.bending.modal_damping" valueReference="6" description="c_mc, modal damping of the first vertical bending mode (parameter file key bending_modal_damping_n_s_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="53100"/>
+    <Float64 name="bogie.mass" valueReference="7" description="m_b, suspended mass of one bogie (parameter file key bogie_mass_kg)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="3200"/>
+    <Float64 name="bogie.pitch_inertia" valueReference="8" description="J_b, pitch inertia of one bogie (parameter file key bogie_pitch_inertia_kg_m2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="2050"/>
+    <Float64 name="geometry.pivot_spacing" valueReference="9" description="2 a_c, distance between the bogie pivots (= rear_support - front_support) (parameter file key bogie_pivot_spacing_m)" causality="parameter" variability="fixed" initial="exact" unit="m" start="19"/>
+    <Float64 name="geometry.wheelbase" valueReference="10" description="2 a_b, bogie wheelbase (shorter than the pivot spacing) (parameter file key bogie_wheelbase_m)" causality="parameter" variability="fixed" initial="exact" unit="m" start="2.56"/>
+    <Float64 name="geometry.front_support" valueReference="11" description="l1, front support point from the carbody's front end (parameter file key front_support_m)" causality="parameter" variability="fixed" initial="exact" unit="m" start="3.5"/>
+    <Float64 name="geometry.rear_support" valueReference="12" description="l2, rear support point from the carbody's front end (= length - front_support) (parameter file key rear_support_m)" causality="parameter" variability="fixed" initial="exact" unit="m" start="22.5"/>
+    <Float64 name="geometry.carbody_axis_height" valueReference="13" description="h_c, carbody neutral axis above the longitudinal link (parameter file key carbody_axis_height_m)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="1.3"/>
+    <Float64 name="geometry.link_height" valueReference="14" description="h_b, longitudinal link above the bogie centre (parameter file key link_height_m)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.2"/>
+    <Float64 name="suspension.secondary.vertical_stiffness" valueReference="15" description="k_zc, vertical secondary stiffness per side (parameter file key secondary_vertical_stiffness_n_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="600000"/>
+    <Float64 name="suspension.secondary.longitudinal_stiffness" valueReference="16" description="k_xc, longitudinal secondary stiffness per side (parameter file key secondary_longitudinal_stiffness_n_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="2000000"/>
+    <Float64 name="suspension.secondary.longitudinal_damping" valueReference="17" description="c_xc, longitudinal secondary damping per side (parameter file key secondary_longitudinal_damping_n_s_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="25000"/>
+    <Float64 name="suspension.secondary.rotational_stiffness" valueReference="18" description="k_thc, rotational secondary stiffness per side (parameter file key secondary_rotational_stiffness_n_m_per_rad)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="128000"/>
+    <Float64 name="suspension.secondary.rotational_damping" valueReference="19" description="c_thc, rotational secondary damping per side (parameter file key secondary_rotational_damping_n_m_s_per_rad)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" start="1000"/>
+    <Float64 name="suspension.primary.vertical_stiffness" valueReference="20" description="k_zb, vertical primary stiffness per side (parameter file key primary_vertical_stiffness_n_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1100000"/>
+    <Float64 name="suspension.primary.vertical_damping" valueReference="21" description="c_zb, vertical primary damping per side (parameter file key primary_vertical_damping_n_s_per_m)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="13050"/>
+    <Float64 name="suspension.zeta_c" valueReference="22" description="Secondary vertical damping ratio zeta_c: c_zc = zeta_c sqrt(k_zc m_c) per side" causality="parameter" variability="tunable" initial="exact" unit="1" min="0" max="10" start="0.15"/>
+    <Float64 name="vehicle.speed" valueReference="23" description="Running speed V: the carbody centre travels V h per communication step (held over the step, may change between steps), which moves the internal track sources (profile, harmonic, random) under the axles; not used by `axles`" causality="parameter" variability="tunable" initial="exact" unit="m/s" displayUnit="km/h" start="55.55555555555556"/>
+    <Float64 name="track.eta_1" valueReference="24" description="Vertical track irregularity under axle 1 (leading axle of bogie 1), up positive" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0"/>
+    <Float64 name="track.eta_2" valueReference="25" description="Vertical track irregularity under axle 2 (trailing axle of bogie 1), up positive" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0"/>
+    <Float64 name="track.eta_3" valueReference="26" description="Vertical track irregularity under axle 3 (leading axle of bogie 2), up positive" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0"/>
+    <Float64 name="track.eta_4" valueReference="27" description="Vertical track irregularity under axle 4 (trailing axle of bogie 2), up positive" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0"/>
+    <Float64 name="suspension.damping_factor_1" valueReference="28" description="Factor on the vertical secondary damping of bogie 1 (semi-active control); held over each communication step" causality="input" variability="continuous" unit="1" min="0" max="100" start="1"/>
+    <Float64 name="suspension.damping_factor_2" valueReference="29" description="Factor on the vertical secondary damping of bogie 2 (semi-active control); held over each communication step" causality="input" variability="continuous" unit="1" min="0" max="100" start="1"/>
+    <Float64 name="suspension.force_1" valueReference="30" description="Active force between bogie 1 and the carbody at the secondary suspension; positive lifts the carbody" causality="input" variability="continuous" unit="N" displayUnit="kN" start="0"/>
+    <Float64 name="suspension.force_2" valueReference="31" description="Active force between bogie 2 and the carbody at the secondary suspension; positive lifts the carbody" causality="input" variability="continuous" unit="N" displayUnit="kN" start="0"/>
+    <Float64 name="carbody.acc_C" valueReference="32" description="Vertical carbody acceleration at the carbody centre C" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="carbody.acc_B1" valueReference="33" description="Vertical carbody acceleration above the front bogie pivot B1" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="carbody.acc_B2" valueReference="34" description="Vertical carbody acceleration above the rear bogie pivot B2" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="comfort.aw_C" valueReference="35" description="EN 12299 W_ab-weighted vertical acceleration at the carbody centre C (its rms over 5 s blocks gives N_MV)" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="comfort.aw_B1" valueReference="36" description="EN 12299 W_ab-weighted vertical acceleration above the front bogie pivot B1 (its rms over 5 s blocks gives N_MV)" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="comfort.aw_B2" valueReference="37" description="EN 12299 W_ab-weighted vertical acceleration above the rear bogie pivot B2 (its rms over 5 s blocks gives N_MV)" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="coordinates.z_c" valueReference="38" description="carbody bounce (from static equilibrium)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="coordinates.th_c" valueReference="39" description="carbody pitch, nose up (from static equilibrium)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="coordinates.T_c" valueReference="40" description="carbody first bending modal coordinate (from static equilibrium)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="coordinates.z_b1" valueReference="41" description="front bogie bounce (from static equilibrium)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="coordinates.th_b1" valueReference="42" description="front bogie pitch (from static equilibrium)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="coordinates.z_b2" valueReference="43" description="rear bogie bounce (from static equilibrium)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="coordinates.th_b2" valueReference="44" description="rear bogie pitch (from static equilibrium)" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="rates.z_c" valueReference="45" description="Rate of the carbody bounce" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="rates.th_c" valueReference="46" description="Rate of the carbody pitch, nose up" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="rates.T_c" valueReference="47" description="Rate of the carbody first bending modal coordinate" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="rates.z_b1" valueReference="48" description="Rate of the front bogie bounce" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="rates.th_b1" valueReference="49" description="Rate of the front bogie pitch" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="rates.z_b2" valueReference="50" description="Rate of the rear bogie bounce" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="rates.th_b2" valueReference="51" description="Rate of the rear bogie pitch" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="suspension.stroke_1" valueReference="52" description="Vertical secondary suspension stroke of bogie 1: carbody above the pivot minus bogie, extension positive" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="suspension.stroke_2" valueReference="53" description="Vertical secondary suspension stroke of bogie 2: carbody above the pivot minus bogie, extension positive" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="suspension.stroke_rate_1" valueReference="54" description="Rate of suspension.stroke_1 (what a damper of bogie 1 sees)" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="suspension.stroke_rate_2" valueReference="55" description="Rate of suspension.stroke_2 (what a damper of bogie 2 sees)" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="carbody.vel_B1" valueReference="56" description="Vertical carbody velocity above bogie pivot B1 (skyhook control)" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="carbody.vel_B2" valueReference="57" description="Vertical carbody velocity above bogie pivot B2 (skyhook control)" causality="output" variability="continuous" unit="m/s"/>
+    <Enumeration name="track.source" valueReference="58" description="Which source feeds the axles: axles = the four inputs track.eta_1..4; profile = the input track.eta at the leading axle, delayed to axles 2-4 by distance; harmonic = internal rail track.harmonic.amplitude cos(2 pi s / track.harmonic.wavelength); random = internal ORE B176 rail of roughness track.A and seed track.seed" causality="parameter" variability="fixed" initial="exact" declaredType="TrackSource" start="1"/>
+    <Float64 name="track.eta" valueReference="59" description="Vertical irregularity under the leading axle (profile source; ignored by the others), up positive; recorded against distance and replayed to axles 2-4, held over each communication step" causality="input" variability="continuous" unit="m" displayUnit="mm" start="0"/>
+    <Float64 name="track.harmonic.amplitude" valueReference="60" description="Amplitude eta_0 of the harmonic rail eta(s) = eta_0 cos(2 pi s / Lambda), s the distance of the rail point (harmonic source)" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" min="0" max="1" start="0.001"/>
+    <Float64 name="track.harmonic.wavelength" valueReference="61" description="Wavelength Lambda of the harmonic rail (harmonic source)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.1" max="10000" start="20"/>
+    <Float64 name="track.A" valueReference="62" description="Roughness A of the ORE B176 spectrum of the random rail: low-quality track 1.08e-6 (default), high-quality track 4.032e-7 rad m" causality="parameter" variability="fixed" initial="exact" unit="rad.m" start="0.00000108"/>
+    <Int32 name="track.seed" valueReference="63" description="Seed of the random rail: the same seed gives the same rail, bit for bit, on every run, for every step size and across FMU states" causality="parameter" variability="fixed" initial="exact" min="0" max="2147483647" start="1"/>
+    <Float64 name="track.distance" valueReference="64" description="Distance travelled by the carbody centre since the start (integral of vehicle.speed)" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="track.eta_applied_1" valueReference="65" description="Irregularity applied under axle 1 at the current time, from whichever source feeds the axles" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="track.eta_applied_2" valueReference="66" description="Irregularity applied under axle 2 at the current time, from whichever source feeds the axles" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="track.eta_applied_3" valueReference="67" description="Irregularity applied under axle 3 at the current time, from whichever source feeds the axles" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="track.eta_applied_4" valueReference="68" description="Irregularity applied under axle 4 at the current time, from whichever source feeds the axles" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="comfort.rms5_C" valueReference="69" description="rms of comfort.aw_C (at the carbody centre C) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete" unit="m/s2"/>
+    <Float64 name="comfort.N_MV_C" valueReference="70" description="EN 12299 standard method, vertical part, at the carbody centre C: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_C so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.N_gauss_C" valueReference="71" description="Gaussian estimate of N_MV at the carbody centre C, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_C over every step so far; 0 before the first step" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.rms5_B1" valueReference="72" description="rms of comfort.aw_B1 (above the front bogie pivot B1) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete" unit="m/s2"/>
+    <Float64 name="comfort.N_MV_B1" valueReference="73" description="EN 12299 standard method, vertical part, above the front bogie pivot B1: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_B1 so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.N_gauss_B1" valueReference="74" description="Gaussian estimate of N_MV above the front bogie pivot B1, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B1 over every step so far; 0 before the first step" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.rms5_B2" valueReference="75" description="rms of comfort.aw_B2 (above the rear bogie pivot B2) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete" unit="m/s2"/>
+    <Float64 name="comfort.N_MV_B2" valueReference="76" description="EN 12299 standard method, vertical part, above the rear bogie pivot B2: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_B2 so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.N_gauss_B2" valueReference="77" description="Gaussian estimate of N_MV above the rear bogie pivot B2, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B2 over every step so far; 0 before the first step" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="time" valueReference="78" description="Simulation time (the independent variable)" causality="independent" variability="continuous"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="32" dependencies="24 25 26 27 28 29 30 31 59"/>
+    <Output valueReference="33" dependencies="24 25 26 27 28 29 30 31 59"/>
+    <Output valueReference="34" dependencies="24 25 26 27 28 29 30 31 59"/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies="24 25 59"/>
+    <Output valueReference="49" dependencies="24 25 59"/>
+    <Output valueReference="50" dependencies="26 27"/>
+    <Output valueReference="51" dependencies="26 27"/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="54" dependencies="24 25 59"/>
+    <Output valueReference="55" dependencies="26 27"/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies="24 59"/>
+    <Output valueReference="66" dependencies="25"/>
+    <Output valueReference="67" dependencies="26"/>
+    <Output valueReference="68" dependencies="27"/>
+    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="70" dependencies=""/>
+    <Output valueReference="71" dependencies=""/>
+    <Output valueReference="72" dependencies=""/>
+    <Output valueReference="73" dependencies=""/>
+    <Output valueReference="74" dependencies=""/>
+    <Output valueReference="75" dependencies=""/>
+    <Output valueReference="76" dependencies=""/>
+    <Output valueReference="77" dependencies=""/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="67"/>
+    <InitialUnknown valueReference="68"/>
+    <InitialUnknown valueReference="69"/>
+    <InitialUnknown valueReference="70"/>
+    <InitialUnknown valueReference="71"/>
+    <InitialUnknown valueReference="72"/>
+    <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="74"/>
+    <InitialUnknown valueReference="75"/>
+    <InitialUnknown valueReference="76"/>
+    <InitialUnknown valueReference="77"/>
+  </ModelStructure>
+</fmiModelDescription>

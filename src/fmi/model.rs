@@ -1,0 +1,441 @@
+//! The model side of an FMI instance, shared by every FMI layer, in the manner of a
+//! Reference FMU's `model.c`: value references resolved through the variable table and
+//! dispatched onto the [`Coach`], which owns everything else (parameters, inputs, track,
+//! statistics, lifecycle, derivatives, saved states). What is checked here is only what
+//! belongs to FMI: unknown references, causality, base types, fixed parameters after
+//! initialization, duplicates in one call and derivative orders. Values and ranges are
+//! the coach's to check. How a message names functions and types is the layer's
+//! ([`Names`]): FMI 2.0 says `fmi2SetInteger`, FMI 3.0 `fmi3SetInt32`.
+
+use crate::coach::{Coach, CoachState, Frame, Input, Lifecycle, Observable, Setting};
+use crate::error::Error;
+use crate::fmi::FmiError;
+use crate::fmi::variables::{Binding, Causality, VarType, Variability, Variable, table};
+use crate::sim::system::NY;
+
+/// How one FMI base type is called and accessed in a layer.
+#[derive(Debug, Clone, Copy)]
+pub struct TypeNames {
+    /// The type's name in messages ("Real", "Float64").
+    pub name: &'static str,
+    /// Its setter ("fmi2SetReal").
+    pub set: &'static str,
+    /// Its getter ("fmi2GetReal").
+    pub get: &'static str,
+}
+
+/// The names an FMI layer's messages use.
+#[derive(Debug, Clone, Copy)]
+pub struct Names {
+    /// The function after which fixed parameters are frozen.
+    pub exit_initialization: &'static str,
+    /// What the variables are called in the message of an unknown value reference
+    /// ("Real variables").
+    pub variables: &'static str,
+    /// Real, Integer, Enumeration, in [`VarType`] order.
+    pub types: [TypeNames; 3],
+}
+
+impl Names {
+    fn of(&self, t: VarType) -> &TypeNames {
+        &self.types[match t {
+            VarType::Real => 0,
+            VarType::Integer => 1,
+            VarType::Enumeration => 2,
+        }]
+    }
+
+    /// "a Real", "an Int32".
+    fn article(&self, t: VarType) -> String {
+        let name = self.of(t).name;
+        let an = name.starts_with(['A', 'E', 'I', 'O']);
+        format!("{} {name}", if an { "an" } else { "a" })
+    }
+}
+
+/// One instance's model data: the coach and the variable table it is addressed by.
+///
+/// The table is the instance's own (not a process-wide static): a static allocated by a
+/// library that a host unloads with dlclose would be memory nobody can free.
+#[derive(Debug, Clone)]
+pub struct Model {
+    coach: Coach,
+    table: Vec<Variable>,
+    /// The position of each simulator output in the coach's output vector, by value
+    /// reference, so reading outputs is an index, not a search.
+    output_slots: Vec<Option<u8>>,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self::with_table(table())
+    }
+}
+
+impl Model {
+    /// The model addressed by `table` (FMI 3.0's adds `time`).
+    pub fn with_table(table: Vec<Variable>) -> Self {
+        let output_slots = table
+            .iter()
+            .map(|v| match v.binding {
+                Binding::Output(Observable::Sim(o)) => Some(o.index() as u8),
+                _ => None,
+            })
+            .collect();
+        Self {
+            coach: Coach::new(),
+            table,
+            output_slots,
+        }
+    }
+}
+
+fn no_duplicates(vrs: &[u32]) -> Result<(), FmiError> {
+    for (i, vr) in vrs.iter().enumerate() {
+        if vrs[..i].contains(vr) {
+            return Err(FmiError(format!(
+                "value reference {vr} appears twice in one call"
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn check_orders(orders: &[i32]) -> Result<(), FmiError> {
+    match orders.iter().find(|o| **o != 1) {
+        Some(o) => Err(FmiError(format!(
+            "derivative order {o} is not available: only order 1 (ramps) is"
+        ))),
+        None => Ok(()),
+    }
+}
+
+impl Model {
+    /// The coach.
+    pub fn coach(&self) -> &Coach {
+        &self.coach
+    }
+
+    /// The variable table the instance is addressed by.
+    pub fn table(&self) -> &[Variable] {
+        &self.table
+    }
+
+    /// The variable of `vr`, or the error that names the known range.
+    pub fn variable(&self, names: &Names, vr: u32) -> Result<&Variable, FmiError> {
+        self.table.get(vr as usize).ok_or_else(|| {
+            FmiError(format!(
+                "unknown value reference {vr}: this FMU has {} 0..{}",
+                names.variables,
+                self.table.len() - 1
+            ))
+        })
+    }
+
+    /// A variable that may be set: not an output, not a fixed parameter after
+    /// initialization (`before_init` says whether initialization is still to end).
+    fn settable(&self, names: &Names, vr: u32, before_init: bool) -> Result<&Variable, FmiError> {
+        let var = self.variable(names, vr)?;
+        let name = &var.name;
+        if var.causality == Causality::Output {
+            return Err(FmiError(format!(
+                "{name} (value reference {vr}) is an output and cannot be set"
+            )));
+        }
+        if var.causality == Causality::Independent {
+            return Err(FmiError(format!(
+                "{name} (value reference {vr}) is the independent variable and cannot be set"
+            )));
+        }
+        if var.variability == Variability::Fixed && !before_init {
+            return Err(FmiError(format!(
+                "{name} (value reference {vr}) is a fixed parameter: it can only be set before \
+                 {}",
+                names.exit_initialization
+            )));
+        }
+        Ok(var)
+    }
+
+    /// The error of a variable of another base type than the function's.
+    fn wrong_type(names: &Names, var: &Variable, setting: bool) -> FmiError {
+        let t = names.of(var.var_type);
+        let (verb, function) = if setting {
+            ("set", t.set)
+        } else {
+            ("read", t.get)
+        };
+        FmiError(format!(
+            "{} (value reference {}) is {} variable: {verb} it with {function}",
+            var.name,
+            var.vr,
+            names.article(var.var_type)
+        ))
+    }
+
+    /// The input of `vr`.
+    pub fn input_of(&self, names: &Names, vr: u32) -> Result<Input, FmiError> {
+        let var = self.variable(names, vr)?;
+        match var.binding {
+            Binding::Input(i) => Ok(i),
+            _ => Err(FmiError(format!(
+                "{} (value reference {vr}) is not an input",
+                var.name
+            ))),
+        }
+    }
+
+    /// The output of `vr`.
+    pub fn output_of(&self, names: &Names, vr: u32) -> Result<Observable, FmiError> {
+        let var = self.variable(names, vr)?;
+        match var.binding {
+            Binding::Output(q) => Ok(q),
+            _ => Err(FmiError(format!(
+                "{} (value reference {vr}) is not an output",
+                var.name
+            ))),
+        }
+    }
+
+    /// Sets Real parameters and inputs: every value is checked before any is stored.
+    pub fn set_reals(
+        &mut self,
+        names: &Names,
+        before_init: bool,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Result<(), FmiError> {
+        no_duplicates(vrs)?;
+        for vr in vrs {
+            let var = self.settable(names, *vr, before_init)?;
+            if var.var_type != VarType::Real {
+                return Err(Self::wrong_type(names, var, true));
+            }
+        }
+        let table = &self.table;
+        let settings = vrs
+            .iter()
+            .zip(values)
+            .map(|(vr, v)| match table[*vr as usize].binding {
+                Binding::Parameter(p) => (Setting::Parameter(p), *v),
+                Binding::Input(i) => (Setting::Input(i), *v),
+                other => unreachable!("a settable Real is a parameter or an input: {other:?}"),
+            });
+        Ok(self.coach.set_reals(settings)?)
+    }
+
+    /// Reads Real variables; outputs come from the coach brought up to date.
+    pub fn get_reals(
+        &mut self,
+        names: &Names,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        let mut any_output = false;
+        for vr in vrs {
+            let var = self.variable(names, *vr)?;
+            if var.var_type != VarType::Real {
+                return Err(Self::wrong_type(names, var, false));
+            }
+            any_output |= var.causality == Causality::Output;
+        }
+        let y = if any_output {
+            *self.coach.outputs()?
+        } else {
+            [0.0; NY]
+        };
+        let (table, slots) = (&self.table, &self.output_slots);
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let vr = *vr as usize;
+            *o = match (slots[vr], table[vr].binding) {
+                (Some(k), _) => y[k as usize],
+                (None, Binding::Parameter(p)) => self.coach.parameter(p),
+                (None, Binding::Input(i)) => self.coach.input(i),
+                (None, Binding::Output(q)) => self.coach.observed(q),
+                (None, Binding::Time) => self.coach.time_s(),
+                (None, Binding::Integer(_)) => unreachable!("checked above: a Real"),
+            };
+        }
+        Ok(())
+    }
+
+    /// Sets integer-valued parameters (`track.source`, `track.seed`) of the base types in
+    /// `accepts`; every value is checked before any is stored.
+    pub fn set_integers<T>(
+        &mut self,
+        names: &Names,
+        accepts: &[VarType],
+        before_init: bool,
+        vrs: &[u32],
+        values: &[T],
+    ) -> Result<(), FmiError>
+    where
+        T: Copy + Into<i64>,
+    {
+        no_duplicates(vrs)?;
+        for (vr, v) in vrs.iter().zip(values) {
+            let var = self.variable(names, *vr)?;
+            if !accepts.contains(&var.var_type) {
+                return Err(Self::wrong_type(names, var, true));
+            }
+            let var = self.settable(names, *vr, before_init)?;
+            let v: i64 = (*v).into();
+            if i32::try_from(v).is_err() {
+                let range = var.range.clone().expect("parameters have ranges");
+                Error::check(&var.name, v as f64, range)?;
+            }
+        }
+        let table = &self.table;
+        let settings = vrs
+            .iter()
+            .zip(values)
+            .map(|(vr, v)| match table[*vr as usize].binding {
+                Binding::Integer(p) => (p, i32::try_from((*v).into()).expect("checked above")),
+                other => unreachable!("not an Integer variable: {other:?}"),
+            });
+        Ok(self.coach.set_integers(settings)?)
+    }
+
+    /// Reads the integer-valued parameters of the base types in `accepts`.
+    pub fn get_integers<T>(
+        &self,
+        names: &Names,
+        accepts: &[VarType],
+        vrs: &[u32],
+        out: &mut [T],
+    ) -> Result<(), FmiError>
+    where
+        T: From<i32>,
+    {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let var = self.variable(names, *vr)?;
+            *o = match var.binding {
+                Binding::Integer(p) if accepts.contains(&var.var_type) => {
+                    self.coach.integer(p).into()
+                }
+                _ => return Err(Self::wrong_type(names, var, false)),
+            };
+        }
+        Ok(())
+    }
+
+    /// Sets experiment start and stop time.
+    pub fn setup_experiment(&mut self, start_s: f64, stop_s: Option<f64>) -> Result<(), FmiError> {
+        Ok(self.coach.setup_experiment(start_s, stop_s)?)
+    }
+
+    /// Initialization begins: the outputs are now those of the static equilibrium.
+    pub fn enter_initialization(&mut self) {
+        self.coach.enter_initialization();
+    }
+
+    /// Initialization ends: checks the parameters as a whole and starts at rest.
+    pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
+        Ok(self.coach.start()?)
+    }
+
+    /// One exact step of `h_s` from `t_s`.
+    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> Result<(), FmiError> {
+        Ok(self.coach.step(t_s, h_s)?)
+    }
+
+    /// Current time \[s\].
+    pub fn time_s(&self) -> f64 {
+        self.coach.time_s()
+    }
+
+    /// First derivatives of inputs (the inputs are ramps over the next steps).
+    pub fn set_input_derivatives(
+        &mut self,
+        names: &Names,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), FmiError> {
+        no_duplicates(vrs)?;
+        check_orders(orders)?;
+        let inputs: Vec<Input> = vrs
+            .iter()
+            .map(|vr| self.input_of(names, *vr))
+            .collect::<Result<_, _>>()?;
+        Ok(self
+            .coach
+            .set_rates(inputs.into_iter().zip(values.iter().copied()))?)
+    }
+
+    /// First time derivatives of outputs.
+    pub fn output_derivatives(
+        &mut self,
+        names: &Names,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        check_orders(orders)?;
+        let observables: Vec<Observable> = vrs
+            .iter()
+            .map(|vr| self.output_of(names, *vr))
+            .collect::<Result<_, _>>()?;
+        self.coach.output_derivatives(&observables, out);
+        Ok(())
+    }
+
+    fn unknowns_and_knowns(
+        &self,
+        names: &Names,
+        unknowns: &[u32],
+        knowns: &[u32],
+    ) -> Result<(Vec<Observable>, Vec<Input>), FmiError> {
+        let unknowns = unknowns
+            .iter()
+            .map(|vr| self.output_of(names, *vr))
+            .collect::<Result<_, _>>()?;
+        let knowns = knowns
+            .iter()
+            .map(|vr| self.input_of(names, *vr))
+            .collect::<Result<_, _>>()?;
+        Ok((unknowns, knowns))
+    }
+
+    /// Exact partial derivatives of outputs with respect to inputs, times `seeds`
+    /// (J v).
+    pub fn directional_derivative(
+        &mut self,
+        names: &Names,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seeds: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        let (unknowns, knowns) = self.unknowns_and_knowns(names, unknowns, knowns)?;
+        Ok(self
+            .coach
+            .directional_derivative(&unknowns, &knowns, seeds, out)?)
+    }
+
+    /// Exact partial derivatives of outputs with respect to inputs, transposed, times
+    /// `seeds` (v^T J).
+    pub fn adjoint_derivative(
+        &mut self,
+        names: &Names,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seeds: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        let (unknowns, knowns) = self.unknowns_and_knowns(names, unknowns, knowns)?;
+        Ok(self
+            .coach
+            .adjoint_derivative(&unknowns, &knowns, seeds, out)?)
+    }
+
+    /// The bytes of a saved state in `frame`.
+    pub fn save(&self, frame: Frame) -> Vec<u8> {
+        self.coach.save().encode(frame)
+    }
+
+    /// Restores a decoded state at the point of its life the layer's frame says.
+    pub fn restore(&mut self, saved: &CoachState, lifecycle: Lifecycle) {
+        self.coach.restore(saved, lifecycle);
+    }
+}

@@ -1,0 +1,34 @@
+//! The FMI 3.0 framing of saved FMU states: the coach's byte format
+//! ([`crate::coach::state`], the same encoder as FMI 2.0's) with this layer's magic, and
+//! the state machine's state in its state byte, which also says where the coach was in
+//! its life. An FMI 2.0 state is refused by its magic (the state machines differ).
+
+use crate::coach::{CoachState, Lifecycle};
+use crate::fmi::FmiError;
+use crate::fmi3::machine::State;
+
+/// Magic bytes at the start of every saved FMI 3.0 state.
+pub const STATE_MAGIC: [u8; 8] = *b"RRFMU3ST";
+
+/// Where a coach is in its life when the FMI 3.0 state machine is in `state`.
+pub(crate) fn lifecycle_of(state: State) -> Lifecycle {
+    match state {
+        State::Instantiated => Lifecycle::Configuring,
+        State::InitializationMode => Lifecycle::Initializing { at_rest: false },
+        _ => Lifecycle::Running,
+    }
+}
+
+/// Checks a serialized FMI 3.0 state: the coach's part and the state machine's byte (a
+/// state can be saved in every state but Error and Fatal).
+pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State), FmiError> {
+    let (coach, byte) = CoachState::decode(bytes, &STATE_MAGIC)?;
+    let machine = State::from_u8(byte)
+        .filter(|s| !matches!(s, State::Error | State::Fatal))
+        .ok_or_else(|| {
+            FmiError(format!(
+                "serialized FMU state rejected: state byte {byte} is not a savable state"
+            ))
+        })?;
+    Ok((coach, machine))
+}

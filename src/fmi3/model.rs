@@ -1,0 +1,205 @@
+//! The model side of an FMI 3.0 instance: the shared dispatch of value references onto
+//! the coach ([`crate::fmi::model::Model`], the same as FMI 2.0's) with FMI 3.0's names
+//! in its messages, its base types (Float64 for the Reals, Int32 for `track.seed`,
+//! Int64 for the Enumeration `track.source`, as FMI 3.0 accesses enumerations), the
+//! independent variable `time` (after the others: value references are the FMI 2.0
+//! FMU's), the variable dependencies of its ModelStructure and its framing of saved states
+//! (`fmi3/frame.rs`).
+
+use std::sync::OnceLock;
+
+use crate::coach::{Coach, Frame};
+use crate::fmi::FmiError;
+use crate::fmi::model::{Model as Shared, Names, TypeNames};
+use crate::fmi::structure::output_dependencies;
+use crate::fmi::variables::{VarType, table_with_time};
+use crate::fmi3::frame::{STATE_MAGIC, decode_state, lifecycle_of};
+use crate::fmi3::machine::State;
+
+/// How FMI 3.0 messages name functions and types.
+pub const NAMES: Names = Names {
+    exit_initialization: "fmi3ExitInitializationMode",
+    variables: "variables",
+    types: [
+        TypeNames {
+            name: "Float64",
+            set: "fmi3SetFloat64",
+            get: "fmi3GetFloat64",
+        },
+        TypeNames {
+            name: "Int32",
+            set: "fmi3SetInt32",
+            get: "fmi3GetInt32",
+        },
+        TypeNames {
+            name: "Enumeration",
+            set: "fmi3SetInt64",
+            get: "fmi3GetInt64",
+        },
+    ],
+};
+
+/// One FMI 3.0 instance's model data.
+#[derive(Debug, Clone)]
+pub struct Model {
+    shared: Shared,
+    /// The outputs' dependencies, as the model description lists them (built when first
+    /// asked for).
+    dependencies: OnceLock<Vec<(u32, Vec<u32>)>>,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self {
+            shared: Shared::with_table(table_with_time()),
+            dependencies: OnceLock::new(),
+        }
+    }
+}
+
+fn before_init(state: State) -> bool {
+    matches!(state, State::Instantiated | State::InitializationMode)
+}
+
+impl Model {
+    /// The model with every variable at its start value.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The coach.
+    pub fn coach(&self) -> &Coach {
+        self.shared.coach()
+    }
+
+    /// fmi3SetFloat64 in `state`: every value is checked before any is stored.
+    pub fn set_float64(
+        &mut self,
+        state: State,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Result<(), FmiError> {
+        self.shared
+            .set_reals(&NAMES, before_init(state), vrs, values)
+    }
+
+    /// fmi3GetFloat64; outputs come from the coach brought up to date.
+    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+        self.shared.get_reals(&NAMES, vrs, out)
+    }
+
+    /// fmi3SetInt32 (`track.seed`) or fmi3SetInt64 (`track.source`), as `kind` says.
+    pub fn set_integers<T: Copy + Into<i64>>(
+        &mut self,
+        kind: VarType,
+        state: State,
+        vrs: &[u32],
+        values: &[T],
+    ) -> Result<(), FmiError> {
+        self.shared
+            .set_integers(&NAMES, &[kind], before_init(state), vrs, values)
+    }
+
+    /// fmi3GetInt32 (`track.seed`) or fmi3GetInt64 (`track.source`), as `kind` says.
+    pub fn get_integers<T: From<i32>>(
+        &self,
+        kind: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+    ) -> Result<(), FmiError> {
+        self.shared.get_integers(&NAMES, &[kind], vrs, out)
+    }
+
+    /// fmi3EnterInitializationMode: the experiment's times; the outputs are now those of
+    /// the static equilibrium.
+    pub fn enter_initialization(
+        &mut self,
+        start_s: f64,
+        stop_s: Option<f64>,
+    ) -> Result<(), FmiError> {
+        self.shared.setup_experiment(start_s, stop_s)?;
+        self.shared.enter_initialization();
+        Ok(())
+    }
+
+    /// fmi3ExitInitializationMode: checks the parameters as a whole and starts at rest.
+    pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
+        self.shared.exit_initialization()
+    }
+
+    /// fmi3DoStep.
+    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> Result<(), FmiError> {
+        self.shared.do_step(t_s, h_s)
+    }
+
+    /// Current time \[s\].
+    pub fn time_s(&self) -> f64 {
+        self.shared.time_s()
+    }
+
+    /// fmi3GetOutputDerivatives (first order).
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        self.shared.output_derivatives(&NAMES, vrs, orders, out)
+    }
+
+    /// fmi3GetDirectionalDerivative: exact partial derivatives of outputs with respect
+    /// to inputs, times the seed.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seeds: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        self.shared
+            .directional_derivative(&NAMES, unknowns, knowns, seeds, out)
+    }
+
+    /// fmi3GetAdjointDerivative: the seed times the exact partial derivatives.
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seeds: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        self.shared
+            .adjoint_derivative(&NAMES, unknowns, knowns, seeds, out)
+    }
+
+    /// The inputs output `vr` depends on directly (its `<Output dependencies>` in the
+    /// model description); only outputs have dependencies to report.
+    pub fn dependencies(&self, vr: u32) -> Result<&[u32], FmiError> {
+        self.shared.output_of(&NAMES, vr)?;
+        let all = self
+            .dependencies
+            .get_or_init(|| output_dependencies(self.shared.table()));
+        Ok(all
+            .iter()
+            .find(|(o, _)| *o == vr)
+            .map(|(_, d)| d.as_slice())
+            .expect("every output is in the structure"))
+    }
+
+    /// The bytes of a saved state in `machine`.
+    pub fn save(&self, machine: State) -> Vec<u8> {
+        self.shared.save(Frame {
+            magic: STATE_MAGIC,
+            state: machine as u8,
+        })
+    }
+
+    /// Restores checked bytes (from [`Self::save`], possibly of another instance);
+    /// returns the state machine's state they were saved in. Nothing changes when they
+    /// are refused.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<State, FmiError> {
+        let (saved, machine) = decode_state(bytes)?;
+        self.shared.restore(&saved, lifecycle_of(machine));
+        Ok(machine)
+    }
+}
