@@ -283,9 +283,13 @@ impl ComfortModel {
         Error::check("zeta_c", zeta_c, Range::closed(0.0, 10.0))
     }
 
-    /// Checks a speed [m/s]: finite and positive.
+    /// Checks a speed [m/s] against railride's one speed range.
     pub fn check_speed(speed_m_per_s: f64) -> Result<f64, Error> {
-        Error::check("speed [m/s]", speed_m_per_s, Range::positive())
+        Error::check(
+            "speed [m/s]",
+            speed_m_per_s,
+            crate::track::SPEED_RANGE_M_PER_S,
+        )
     }
 
     /// Change of the per-side-pair damping coefficient 2 c_zc against the reference.

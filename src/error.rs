@@ -54,6 +54,13 @@ impl Range {
     pub const fn exactly(v: f64) -> Self {
         Self::closed(v, v)
     }
+    /// The same range in another unit: both bounds times `factor` (> 0), e.g. 3.6 from
+    /// m/s to km/h, so that a range given in one unit is not written again in another.
+    pub const fn scaled(mut self, factor: f64) -> Self {
+        self.min *= factor;
+        self.max *= factor;
+        self
+    }
     /// Adds a plain-words description.
     pub const fn describe(mut self, text: &'static str) -> Self {
         self.description = Some(text);

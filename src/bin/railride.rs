@@ -14,9 +14,10 @@ use railride::model::modes::modes;
 use railride::report::ride::FrequencyDomain;
 use railride::report::track::{TrackColumns, TrackRecord, track_csv, write_track_csv};
 use railride::report::{self, StagedOutput};
-use railride::ride::run::{RIDE_DURATION_S, RIDE_SPEED_KMH, RIDE_STEP_S};
+use railride::ride::run::{RIDE_DURATION_S, RIDE_STEP_S};
 use railride::ride::{RideConfig, run_ride};
 use railride::study::{self, Grid, StudyConfig};
+use railride::track::SPEED_RANGE_KM_PER_H;
 use railride::track::{TrackQuality, TrackSpectrum};
 use railride::{Error, Vehicle, VehicleParams};
 
@@ -133,7 +134,7 @@ enum Command {
     /// ride.csv and SVG figures.
     Ride {
         /// Running speed [km/h].
-        #[arg(long, value_name = "V", value_parser = parse_ride_speed, allow_negative_numbers = true)]
+        #[arg(long, value_name = "V", value_parser = parse_speed, allow_negative_numbers = true)]
         speed_kmh: f64,
         /// Secondary vertical damping ratio zeta_c.
         #[arg(long, value_name = "Z", value_parser = parse_zeta, allow_negative_numbers = true)]
@@ -201,12 +202,7 @@ fn parse_zeta(s: &str) -> Result<f64, String> {
 
 fn parse_speed(s: &str) -> Result<f64, String> {
     let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
-    Error::check("speed [km/h]", v, Range::positive()).map_err(|e| e.to_string())
-}
-
-fn parse_ride_speed(s: &str) -> Result<f64, String> {
-    let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
-    Error::check("speed [km/h]", v, RIDE_SPEED_KMH).map_err(|e| e.to_string())
+    Error::check("speed [km/h]", v, SPEED_RANGE_KM_PER_H).map_err(|e| e.to_string())
 }
 
 fn parse_duration(s: &str) -> Result<f64, String> {

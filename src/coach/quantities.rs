@@ -18,9 +18,8 @@ use crate::track::psd::A_LOW_QUALITY;
 pub const DEFAULT_SPEED_M_PER_S: f64 = 200.0 / 3.6;
 /// Default secondary damping ratio.
 pub const DEFAULT_ZETA_C: f64 = 0.15;
-/// Allowed running speeds [m/s].
-pub const SPEED_RANGE_M_PER_S: Range =
-    Range::open(0.0, 150.0).describe("positive and below 150 m/s (540 km/h)");
+/// Allowed running speeds [m/s] (the track's, defined once there).
+pub use crate::track::SPEED_RANGE_M_PER_S;
 /// Default harmonic amplitude \[m\].
 pub const DEFAULT_AMPLITUDE_M: f64 = 1e-3;
 /// Default harmonic wavelength \[m\].

@@ -45,7 +45,11 @@ pub const MAX_SAMPLES: f64 = 1e6;
 impl TrackRecord {
     /// Checks every field; the message names the value and the allowed range.
     pub fn validate(&self) -> Result<(), Error> {
-        Error::check("speed [m/s]", self.speed_m_per_s, Range::positive())?;
+        Error::check(
+            "speed [m/s]",
+            self.speed_m_per_s,
+            crate::track::SPEED_RANGE_M_PER_S,
+        )?;
         Error::check("duration [s]", self.duration_s, Range::positive())?;
         Error::check(
             "time step [s]",

@@ -137,7 +137,7 @@ impl RideDrive {
         Error::check(
             "vehicle.speed [m/s]",
             speed_m_per_s,
-            Range::closed(0.0, 1e3),
+            crate::track::SPEED_OR_REST_RANGE_M_PER_S,
         )?;
         Error::check(
             "communication step size",

@@ -35,14 +35,6 @@ pub const RIDE_STEP_S: Range = Range {
     max_inclusive: true,
     description: None,
 };
-/// Allowed speeds [km/h] (the FMU's vehicle.speed range, below 150 m/s).
-pub const RIDE_SPEED_KMH: Range = Range {
-    min: 0.0,
-    max: 540.0,
-    min_inclusive: false,
-    max_inclusive: false,
-    description: None,
-};
 
 /// What to ride.
 #[derive(Debug, Clone, PartialEq)]
@@ -164,7 +156,11 @@ fn ride_coach(params: &VehicleParams, config: &RideConfig) -> Result<Coach, Erro
 /// Rides `params`' coach as `config` says.
 pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResult, Error> {
     Error::check("ride duration [s]", config.duration_s, RIDE_DURATION_S)?;
-    Error::check("speed [km/h]", config.speed_m_per_s * 3.6, RIDE_SPEED_KMH)?;
+    Error::check(
+        "speed [m/s]",
+        config.speed_m_per_s,
+        crate::track::SPEED_RANGE_M_PER_S,
+    )?;
     Error::check("time step [s]", config.step_s, RIDE_STEP_S)?;
     let mut coach = ride_coach(params, config)?;
     let h = config.step_s;

@@ -68,11 +68,12 @@ impl Default for StudyConfig {
 impl StudyConfig {
     /// Checks speeds, damping ratios, the compromise range and the weights.
     pub fn validate(&self) -> Result<(), Error> {
-        Error::check(
-            "lowest speed [km/h]",
-            self.speeds_kmh.start,
-            Range::positive(),
-        )?;
+        for (name, v) in [
+            ("lowest speed [km/h]", self.speeds_kmh.start),
+            ("highest speed [km/h]", self.speeds_kmh.end),
+        ] {
+            Error::check(name, v, crate::track::SPEED_RANGE_KM_PER_H)?;
+        }
         Error::check("lowest zeta_c", self.zetas.start, Range::non_negative())?;
         let (lo, hi) = self.compromise_range_kmh;
         let speeds = self.speeds_kmh.values();

@@ -199,7 +199,8 @@ impl TrackSource {
     }
 
     /// The four axle inputs with the carbody centre at `centre_distance_m` moving at
-    /// `speed_m_per_s` (>= 0, used only for the rates). `external_m` are the four
+    /// `speed_m_per_s` (0 at rest, see [`super::SPEED_OR_REST_RANGE_M_PER_S`]; used only for
+    /// the rates). `external_m` are the four
     /// `track.eta_i` inputs, used by [`TrackSource::Axles`] only.
     pub fn axle_inputs(
         &mut self,
@@ -208,7 +209,11 @@ impl TrackSource {
         speed_m_per_s: f64,
         external_m: [f64; 4],
     ) -> Result<AxleInputs, Error> {
-        Error::check("speed [m/s]", speed_m_per_s, Range::closed(0.0, f64::MAX))?;
+        Error::check(
+            "speed [m/s]",
+            speed_m_per_s,
+            super::SPEED_OR_REST_RANGE_M_PER_S,
+        )?;
         Error::check(
             "carbody centre distance [m]",
             centre_distance_m,
