@@ -25,13 +25,11 @@ use crate::model::points::Point;
 use crate::quadrature::gauss_legendre_8;
 use crate::track::TrackSpectrum;
 
-/// Phi^-1(0.95), the 95 % quantile of the standard normal distribution (the spec rounds
-/// it to 1.6449).
-pub const PHI_INV_095: f64 = 1.644_853_626_951_472_2;
-
-/// N_MV from the standard deviation of the weighted acceleration [m/s^2].
+/// N_MV = 6 Phi^-1(0.95) sigma from the standard deviation of the weighted acceleration
+/// [m/s^2]: for a Gaussian a_w, the frequency domain's N_MV is the time domain's N_gauss
+/// (one formula, [`crate::ride::en12299::n_gauss_of_rms`]).
 pub fn n_mv_from_sigma(sigma_m_per_s2: f64) -> f64 {
-    6.0 * PHI_INV_095 * sigma_m_per_s2
+    crate::ride::en12299::n_gauss_of_rms(sigma_m_per_s2)
 }
 
 /// Composite 8-point Gauss-Legendre rule on [0, omega_max].

@@ -7,10 +7,11 @@
 use std::f64::consts::PI;
 
 use nalgebra::{Complex, SVector};
-use railride::comfort::{ComfortModel, FrequencyGrid, PHI_INV_095, Weighting, n_mv_from_sigma};
+use railride::comfort::{ComfortModel, FrequencyGrid, Weighting, n_mv_from_sigma};
 use railride::filters::{C64, w_a, w_ab, w_b};
 use railride::frf::{acceleration_per_axle, acceleration_response, axle_delays_s, axle_offsets_m};
 use railride::model::matrices::N_DOF;
+use railride::ride::en12299::NORMAL_QUANTILE_95 as PHI_INV_095;
 use railride::track::psd::{A_HIGH_QUALITY, A_LOW_QUALITY};
 use railride::track::{TrackQuality, TrackSpectrum};
 use railride::{Point, Vehicle, VehicleParams};
