@@ -52,10 +52,10 @@ pub fn acceleration_per_axle(
 
 /// Distance of each axle ahead of the carbody centre, d = [a_c + a_b, a_c - a_b,
 /// -(a_c - a_b), -(a_c + a_b)] \[m\]: axle j meets a track point d_j / V earlier than the
-/// centre does.
+/// centre does. The time domain's offsets ([`crate::track::AxleOffsets::from_params`]),
+/// so that both domains put the axles in the same places to the bit.
 pub fn axle_offsets_m(vehicle: &Vehicle) -> [f64; N_AXLES] {
-    let half_length = 0.5 * vehicle.params.carbody_length_m;
-    vehicle.params.axle_positions_m().map(|x| half_length - x)
+    crate::track::AxleOffsets::from_params(&vehicle.params).offsets_m()
 }
 
 /// Time by which each axle leads the carbody centre over the same track point at speed V,
