@@ -9,11 +9,7 @@ use crate::sim::Output;
 
 /// Unit, display unit and description of an output.
 pub(super) fn describe_output(o: Output) -> (&'static str, Option<&'static str>, String) {
-    let point_text = |p: Point| match p {
-        Point::C => "at the carbody centre C",
-        Point::B1 => "above the front bogie pivot B1",
-        Point::B2 => "above the rear bogie pivot B2",
-    };
+    let point_text = Point::location;
     let coord_text = [
         ("carbody bounce", "m", Some("mm")),
         ("carbody pitch, nose up", "rad", Some("deg")),

@@ -8,14 +8,6 @@ use crate::model::parts::Axle;
 use crate::model::points::Point;
 use crate::track::psd::{A_HIGH_QUALITY, A_LOW_QUALITY};
 
-fn point_text(p: Point) -> &'static str {
-    match p {
-        Point::C => "at the carbody centre C",
-        Point::B1 => "above the front bogie pivot B1",
-        Point::B2 => "above the rear bogie pivot B2",
-    }
-}
-
 /// Appends the track and comfort variables.
 pub(super) fn push_track_and_comfort(entries: &mut Vec<Entry>) {
     let mut push = |binding, unit, display, description: String| {
@@ -94,7 +86,7 @@ pub(super) fn push_track_and_comfort(entries: &mut Vec<Entry>) {
     }
     for p in Point::ALL {
         let name = p.name();
-        let at = point_text(p);
+        let at = p.location();
         push(
             Binding::Output(Observable::Comfort(ComfortOutput::Rms5, p)),
             "m/s2",

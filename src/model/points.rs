@@ -17,6 +17,16 @@ impl Point {
     /// All points, in output order.
     pub const ALL: [Point; 3] = [Point::C, Point::B1, Point::B2];
 
+    /// Where the point is, in words ("above the front bogie pivot B1"), for variable
+    /// descriptions.
+    pub fn location(self) -> &'static str {
+        match self {
+            Point::C => "at the carbody centre C",
+            Point::B1 => "above the front bogie pivot B1",
+            Point::B2 => "above the rear bogie pivot B2",
+        }
+    }
+
     /// Short name used in files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
