@@ -11,25 +11,71 @@
 //! the Error state; and both `fmi2SetFMUstate` with a state saved before the bad call and
 //! `fmi2Reset` plus the same setup give bit for bit the results of a run that never saw
 //! it. Also every function with a NULL instance, and fmi2Instantiate with bad arguments.
+//!
+//! The same for Model Exchange instances (`At::Me*`: the run goes through the event
+//! iteration and an explicit Euler loop of fmi2SetTime, fmi2SetContinuousStates,
+//! fmi2GetDerivatives and fmi2CompletedIntegratorStep): a wrong `nx` or `ni`, NULL
+//! arrays and flags, states with NaN or infinities, fmi2SetTime out of order or not
+//! finite, parameters in continuous-time mode, states and derivatives set as variables,
+//! knowns and unknowns of the wrong kind, and a Co-Simulation state restored into a
+//! Model Exchange instance (and the other way round).
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
 mod common;
 
 use common::abi::*;
 use railride::fmi::variables::{Causality, VarType, Variability, Variable, table};
-use railride::fmi2::machine::{Function, State};
+use railride::fmi2::machine::{Function, Interface, State};
 use std::ffi::{CString, c_char, c_int, c_uint, c_void};
 
-/// Where in the run a bad call comes.
+/// Where in the run a bad call comes: a Co-Simulation run, or a Model Exchange run
+/// (`Me*`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum At {
     Instantiated,
     Init,
     Stepping,
     Terminated,
+    MeInstantiated,
+    MeInit,
+    /// Right after initialization and its event iteration, in event mode.
+    MeEvent,
+    /// In continuous-time mode after `PRE_STEPS` integrator steps.
+    MeContinuous,
+    MeTerminated,
 }
 
-const ALL_AT: [At; 4] = [At::Instantiated, At::Init, At::Stepping, At::Terminated];
+const ALL_AT: [At; 9] = [
+    At::Instantiated,
+    At::Init,
+    At::Stepping,
+    At::Terminated,
+    At::MeInstantiated,
+    At::MeInit,
+    At::MeEvent,
+    At::MeContinuous,
+    At::MeTerminated,
+];
+
+impl At {
+    fn interface(self) -> Interface {
+        match self {
+            At::Instantiated | At::Init | At::Stepping | At::Terminated => Interface::CoSimulation,
+            _ => Interface::ModelExchange,
+        }
+    }
+
+    fn state(self) -> State {
+        match self {
+            At::Instantiated | At::MeInstantiated => State::Instantiated,
+            At::Init | At::MeInit => State::InitializationMode,
+            At::Stepping => State::StepComplete,
+            At::Terminated | At::MeTerminated => State::Terminated,
+            At::MeEvent => State::EventMode,
+            At::MeContinuous => State::ContinuousTimeMode,
+        }
+    }
+}
 const STOP_S: f64 = 10.0;
 const PRE_STEPS: usize = 50;
 const STEPS: usize = 150;
@@ -65,7 +111,7 @@ fn read_all(i: &Instance) -> Option<Vec<u64>> {
 }
 
 fn readable(at: At) -> bool {
-    at != At::Instantiated
+    at.state() != State::Instantiated
 }
 
 fn ok(st: c_int, what: &str) {
@@ -75,6 +121,9 @@ fn ok(st: c_int, what: &str) {
 /// The common run: a stop time, inputs and a tunable parameter in initialization mode,
 /// steps with a harmonic track, termination; driven up to `at`.
 fn drive(i: &Instance, at: At) {
+    if at.interface() == Interface::ModelExchange {
+        return drive_me(i, at);
+    }
     let a = i.api;
     let eta: Vec<u32> = of(Causality::Input)[..4].to_vec();
     // SAFETY: the FMI calling sequence with valid pointers.
@@ -101,8 +150,81 @@ fn drive(i: &Instance, at: At) {
     }
 }
 
+/// The Model Exchange run: as [`drive`], through the event iteration into
+/// continuous-time mode and `PRE_STEPS` integrator steps, terminated from there.
+fn drive_me(i: &Instance, at: At) {
+    let a = i.api;
+    // SAFETY: the FMI calling sequence with valid pointers.
+    unsafe {
+        ok((a.setup_experiment)(i.c, 0, 0.0, 0.0, 1, STOP_S), "setup");
+        if at == At::MeInstantiated {
+            return;
+        }
+        me_init_inputs(i);
+        if at == At::MeInit {
+            return;
+        }
+        ok((a.exit)(i.c), "exit");
+        ok(
+            (a.new_discrete_states)(i.c, &mut EventInfo::default()),
+            "event",
+        );
+        if at == At::MeEvent {
+            return;
+        }
+    }
+    finish(i, At::MeEvent, 0..PRE_STEPS);
+    if at == At::MeTerminated {
+        // SAFETY: a live instance.
+        ok(unsafe { (a.terminate)(i.c) }, "terminate");
+    }
+}
+
+fn me_init_inputs(i: &Instance) {
+    let (a, eta) = (i.api, of(Causality::Input)[..4].to_vec());
+    // SAFETY: the FMI calling sequence with valid pointers.
+    unsafe {
+        ok((a.enter)(i.c), "enter");
+        let e = [1e-3, 0.5e-3, -0.5e-3, 0.0];
+        ok((a.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), "eta");
+        ok(
+            (a.set_real)(i.c, &named("suspension.zeta_c"), 1, &0.2),
+            "zeta",
+        );
+    }
+}
+
+/// One explicit Euler step of H from step `k` in continuous-time mode, with the axle
+/// inputs of the Co-Simulation run; the event iteration when the FMU asks for it.
+fn me_step(i: &Instance, k: usize) {
+    let (a, eta) = (i.api, of(Causality::Input)[..4].to_vec());
+    let t = k as f64 * H;
+    let (mut x, mut dx) = ([0.0; NX], [0.0; NX]);
+    let e: Vec<f64> = (0..4).map(|j| 1e-3 * (9.0 * t - j as f64).sin()).collect();
+    // SAFETY: the FMI calling sequence with valid pointers.
+    unsafe {
+        ok((a.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), "eta");
+        ok((a.get_continuous_states)(i.c, x.as_mut_ptr(), NX), "states");
+        ok((a.get_derivatives)(i.c, dx.as_mut_ptr(), NX), "derivatives");
+        for (x, d) in x.iter_mut().zip(dx) {
+            *x += H * d;
+        }
+        ok((a.set_time)(i.c, t + H), "time");
+        ok((a.set_continuous_states)(i.c, x.as_ptr(), NX), "set states");
+        let (mut enter, mut terminate) = (0, 0);
+        ok(
+            (a.completed_integrator_step)(i.c, 1, &mut enter, &mut terminate),
+            "completed step",
+        );
+        assert_eq!((enter, terminate), (0, 0), "no event within the run");
+    }
+}
+
 /// The rest of the run from `at`; every variable after every step (and at the end).
 fn finish(i: &Instance, at: At, steps: std::ops::Range<usize>) -> Vec<u64> {
+    if at.interface() == Interface::ModelExchange {
+        return finish_me(i, at, steps);
+    }
     let a = i.api;
     let eta: Vec<u32> = of(Causality::Input)[..4].to_vec();
     let mut all = Vec::new();
@@ -134,9 +256,42 @@ fn finish(i: &Instance, at: At, steps: std::ops::Range<usize>) -> Vec<u64> {
     all
 }
 
+/// The Model Exchange run's rest from `at`; every variable after every step.
+fn finish_me(i: &Instance, at: At, steps: std::ops::Range<usize>) -> Vec<u64> {
+    let a = i.api;
+    let mut all = Vec::new();
+    // SAFETY: the FMI calling sequence with valid pointers.
+    unsafe {
+        if at == At::MeInstantiated {
+            me_init_inputs(i);
+        }
+        if matches!(at, At::MeInstantiated | At::MeInit) {
+            ok((a.exit)(i.c), "exit");
+            ok(
+                (a.new_discrete_states)(i.c, &mut EventInfo::default()),
+                "event",
+            );
+        }
+        if matches!(at, At::MeInstantiated | At::MeInit | At::MeEvent) {
+            ok((a.enter_continuous_time_mode)(i.c), "continuous time");
+        }
+    }
+    if at != At::MeTerminated {
+        for k in steps {
+            me_step(i, k);
+            all.extend(read_all(i).unwrap());
+        }
+    }
+    all.extend(read_all(i).unwrap());
+    all
+}
+
 /// The results after `at` of a run that never saw a bad call.
 fn continuation(i: &Instance, at: At) -> Vec<u64> {
-    let from = if matches!(at, At::Instantiated | At::Init) {
+    let from = if matches!(
+        at,
+        At::Instantiated | At::Init | At::MeInstantiated | At::MeInit | At::MeEvent
+    ) {
         0
     } else {
         PRE_STEPS
@@ -275,6 +430,21 @@ fn value_cases(out: &mut Vec<Case>) {
             continue;
         }
         match var.causality {
+            Causality::Local => {
+                let expect = if var.name.starts_with("der(") {
+                    "is a state derivative and cannot be set"
+                } else {
+                    "is a continuous state: set it with fmi2SetContinuousStates"
+                };
+                for at in [At::Init, At::Stepping, At::MeContinuous] {
+                    out.push(case(
+                        format!("set local {} in {at:?}", var.name),
+                        at,
+                        format!("{} (value reference {}) {expect}", var.name, var.vr),
+                        set_real(vec![var.vr], vec![0.0]),
+                    ));
+                }
+            }
             Causality::Output => {
                 for at in [At::Instantiated, At::Init, At::Stepping] {
                     out.push(case(
@@ -291,8 +461,10 @@ fn value_cases(out: &mut Vec<Case>) {
                 };
                 let ats: &[At] = if var.variability == Variability::Fixed {
                     &[At::Instantiated, At::Init]
+                } else if var.causality == Causality::Input {
+                    &[At::Instantiated, At::Init, At::MeContinuous, At::Stepping]
                 } else {
-                    &[At::Instantiated, At::Init, At::Stepping]
+                    &[At::Instantiated, At::Init, At::MeEvent, At::Stepping]
                 };
                 for at in ats {
                     for v in bad_values(var) {
@@ -929,17 +1101,240 @@ fn call_cases(out: &mut Vec<Case>) {
     }
 }
 
-/// Every call `LEGAL` forbids in each reachable state (with harmless arguments).
-fn illegal_cases(out: &mut Vec<Case>, state: Handle) {
+/// The Model Exchange calls with bad arguments; `cs` and `me` are saved states (handle
+/// and serialized bytes) of a Co-Simulation and a Model Exchange instance.
+fn me_cases(out: &mut Vec<Case>, cs: (Handle, &'static [c_char]), me: (Handle, &'static [c_char])) {
+    type F = Box<dyn Fn(&Instance) -> c_int + Sync>;
+    let mut rows: Vec<(At, String, F)> = Vec::new();
+    // the time of the last completed step, as the run computes it
+    let now = (PRE_STEPS - 1) as f64 * H + H;
+    // SAFETY (of every closure below): every non-NULL pointer is valid for its length.
+    unsafe {
+        for nx in [0, NX - 1, NX + 1, usize::MAX / 8] {
+            let expect = format!("nx = {nx} is not allowed: this FMU has {NX} continuous states");
+            rows.push((
+                At::MeContinuous,
+                format!("fmi2SetContinuousStates: {expect}"),
+                Box::new(move |i| (i.api.set_continuous_states)(i.c, [0.0; NX + 1].as_ptr(), nx)),
+            ));
+            for at in [At::MeInit, At::MeEvent, At::MeContinuous, At::MeTerminated] {
+                if at != At::MeInit {
+                    rows.push((
+                        at,
+                        format!("fmi2GetDerivatives: {expect}"),
+                        Box::new(move |i| {
+                            (i.api.get_derivatives)(i.c, [0.0; NX + 1].as_mut_ptr(), nx)
+                        }),
+                    ));
+                }
+                rows.push((
+                    at,
+                    format!("fmi2GetContinuousStates: {expect}"),
+                    Box::new(move |i| {
+                        (i.api.get_continuous_states)(i.c, [0.0; NX + 1].as_mut_ptr(), nx)
+                    }),
+                ));
+            }
+            rows.push((
+                At::MeInstantiated,
+                format!("fmi2GetNominalsOfContinuousStates: {expect}"),
+                Box::new(move |i| (i.api.get_nominals)(i.c, [0.0; NX + 1].as_mut_ptr(), nx)),
+            ));
+        }
+        for (f, expect, g) in [
+            (
+                "fmi2SetContinuousStates",
+                "x is NULL but its length is 42",
+                (|i| (i.api.set_continuous_states)(i.c, std::ptr::null(), NX))
+                    as fn(&Instance) -> c_int,
+            ),
+            (
+                "fmi2GetDerivatives",
+                "derivatives is NULL but its length is 42",
+                |i| (i.api.get_derivatives)(i.c, std::ptr::null_mut(), NX),
+            ),
+            (
+                "fmi2GetContinuousStates",
+                "x is NULL but its length is 42",
+                |i| (i.api.get_continuous_states)(i.c, std::ptr::null_mut(), NX),
+            ),
+            (
+                "fmi2GetNominalsOfContinuousStates",
+                "x_nominal is NULL but its length is 42",
+                |i| (i.api.get_nominals)(i.c, std::ptr::null_mut(), NX),
+            ),
+            (
+                "fmi2CompletedIntegratorStep",
+                "enterEventMode is NULL",
+                |i| (i.api.completed_integrator_step)(i.c, 1, std::ptr::null_mut(), &mut 0),
+            ),
+            (
+                "fmi2CompletedIntegratorStep",
+                "terminateSimulation is NULL",
+                |i| (i.api.completed_integrator_step)(i.c, 1, &mut 0, std::ptr::null_mut()),
+            ),
+            (
+                "fmi2GetEventIndicators",
+                "ni = 1 is not allowed: this FMU has 0 event indicators",
+                |i| (i.api.get_event_indicators)(i.c, [0.0; 2].as_mut_ptr(), 1),
+            ),
+            ("fmi2GetEventIndicators", "ni = 42 is not allowed", |i| {
+                (i.api.get_event_indicators)(i.c, std::ptr::null_mut(), NX)
+            }),
+        ] {
+            rows.push((At::MeContinuous, format!("{f}: {expect}"), Box::new(g)));
+        }
+        rows.push((
+            At::MeEvent,
+            "fmi2NewDiscreteStates: fmi2eventInfo is NULL".into(),
+            Box::new(|i| (i.api.new_discrete_states)(i.c, std::ptr::null_mut())),
+        ));
+        // states with NaN or infinities, in every slot: the message names the state
+        let names: Vec<String> = railride::coach::ContinuousState::all()
+            .iter()
+            .map(|s| s.name())
+            .collect();
+        for (k, name) in names.into_iter().enumerate() {
+            for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                rows.push((
+                    At::MeContinuous,
+                    format!("fmi2SetContinuousStates: {name} = {v} is not allowed: a continuous state must be finite"),
+                    Box::new(move |i| {
+                        let mut x = [0.0; NX];
+                        ok((i.api.get_continuous_states)(i.c, x.as_mut_ptr(), NX), "states");
+                        x[k] = v;
+                        (i.api.set_continuous_states)(i.c, x.as_ptr(), NX)
+                    }),
+                ));
+            }
+        }
+        // the time: not behind the last completed step, finite
+        for (at, t) in [
+            (At::MeContinuous, now - H),
+            (At::MeContinuous, 0.0),
+            (At::MeContinuous, -1.0),
+            (At::MeEvent, -1e-3),
+        ] {
+            let committed = if at == At::MeContinuous { now } else { 0.0 };
+            rows.push((
+                at,
+                format!(
+                    "fmi2SetTime: time = {t} s is not allowed: it is before the last completed \
+                     integrator step or event at {committed} s"
+                ),
+                Box::new(move |i| (i.api.set_time)(i.c, t)),
+            ));
+        }
+        for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            rows.push((
+                At::MeContinuous,
+                format!("fmi2SetTime: time = {t} is not allowed: it must be finite"),
+                Box::new(move |i| (i.api.set_time)(i.c, t)),
+            ));
+        }
+        // parameters only at events, and fixed ones not even then
+        for name in [
+            "vehicle.speed",
+            "suspension.zeta_c",
+            "carbody.mass",
+            "track.A",
+        ] {
+            let vr = named(name);
+            rows.push((
+                At::MeContinuous,
+                format!(
+                    "fmi2SetReal: {name} (value reference {vr}) is a parameter: in \
+                     continuous-time mode only inputs can be set"
+                ),
+                Box::new(move |i| (i.api.set_real)(i.c, &vr, 1, &0.5)),
+            ));
+        }
+        let mass = named("carbody.mass");
+        rows.push((
+            At::MeEvent,
+            format!("fmi2SetReal: carbody.mass (value reference {mass}) is a fixed parameter"),
+            Box::new(move |i| (i.api.set_real)(i.c, &mass, 1, &3.5e4)),
+        ));
+        // knowns and unknowns of the wrong kind
+        let (state, der) = (named("states.z_c"), named("der(states.z_c)"));
+        let (zeta, acc) = (named("suspension.zeta_c"), of(Causality::Output)[0]);
+        let name_of = |vr: u32| table()[vr as usize].name.clone();
+        for (u, k, bad, expect) in [
+            (
+                zeta,
+                state,
+                zeta,
+                "is neither an output nor a state derivative",
+            ),
+            (
+                state,
+                state,
+                state,
+                "is neither an output nor a state derivative",
+            ),
+            (der, acc, acc, "is neither an input nor a continuous state"),
+            (der, der, der, "is neither an input nor a continuous state"),
+            (
+                der,
+                zeta,
+                zeta,
+                "is neither an input nor a continuous state",
+            ),
+        ] {
+            rows.push((
+                At::MeContinuous,
+                format!(
+                    "fmi2GetDirectionalDerivative: {} (value reference {bad}) {expect}",
+                    name_of(bad)
+                ),
+                Box::new(move |i| (i.api.directional)(i.c, &u, 1, &k, 1, &1.0, &mut 0.0)),
+            ));
+        }
+        rows.push((
+            At::MeContinuous,
+            "fmi2GetDirectionalDerivative: seed of states.z_c = NaN is not allowed".into(),
+            Box::new(move |i| (i.api.directional)(i.c, &der, 1, &state, 1, &f64::NAN, &mut 0.0)),
+        ));
+    }
+    // a state of the other interface, as a handle and as bytes
+    let refused = |by: &str, this: &str| {
+        format!(
+            "serialized FMU state rejected: it was saved by a {by} instance, this is a {this} instance"
+        )
+    };
+    for (at, (handle, bytes), by, this) in [
+        (At::MeContinuous, cs, "CoSimulation", "ModelExchange"),
+        (At::MeInstantiated, cs, "CoSimulation", "ModelExchange"),
+        (At::Stepping, me, "ModelExchange", "CoSimulation"),
+    ] {
+        rows.push((
+            at,
+            format!("fmi2SetFMUstate: {}", refused(by, this)),
+            // SAFETY (of the closure): a live state.
+            Box::new(move |i| unsafe { (i.api.set_state)(i.c, handle.ptr()) }),
+        ));
+        rows.push((
+            at,
+            format!("fmi2DeSerializeFMUstate: {}", refused(by, this)),
+            // SAFETY (of the closure): valid bytes and slot.
+            Box::new(move |i| unsafe {
+                (i.api.deserialize)(i.c, bytes.as_ptr(), bytes.len(), &mut std::ptr::null_mut())
+            }),
+        ));
+    }
+    for (at, expect, g) in rows {
+        out.push(case(expect.clone(), at, expect, Box::new(move |i| g(i))));
+    }
+}
+
+/// Every call `LEGAL` forbids in each reachable state of each interface (with harmless
+/// arguments; `states` are saved states of a Co-Simulation and a Model Exchange instance).
+fn illegal_cases(out: &mut Vec<Case>, states: [Handle; 2]) {
     for at in ALL_AT {
-        let s = match at {
-            At::Instantiated => State::Instantiated,
-            At::Init => State::InitializationMode,
-            At::Stepping => State::StepComplete,
-            At::Terminated => State::Terminated,
-        };
+        let (s, interface) = (at.state(), at.interface());
+        let state = states[usize::from(interface == Interface::ModelExchange)];
         for f in Function::all() {
-            if !f.allowed_in(s) {
+            if !f.allowed_in(interface, s) {
                 out.push(case(
                     format!("{} in {s:?}", f.c_name()),
                     at,
@@ -961,11 +1356,13 @@ fn last_error(i: &Instance, from: usize) -> Vec<(c_int, String, String)> {
 
 /// One row: the bad call, its log line, nothing changed, the Error state, and recovery
 /// by fmi2SetFMUstate and by fmi2Reset to the untouched run.
-fn check(api: &Api, c: &Case, state: Handle, reference: &[Vec<u64>; 4]) {
+fn check(api: &Api, c: &Case, states: [Handle; 2], reference: &[Vec<u64>; 9]) {
     let what = &c.what;
     let untouched = &reference[c.at as usize];
+    let interface = c.at.interface();
+    let state = states[usize::from(interface == Interface::ModelExchange)];
     for recover_by_reset in [false, true] {
-        let mut i = Instance::new(api);
+        let mut i = Instance::of(api, interface);
         drive(&i, c.at);
         let mut saved: C = std::ptr::null_mut();
         // SAFETY: a live instance and slot.
@@ -990,7 +1387,7 @@ fn check(api: &Api, c: &Case, state: Handle, reference: &[Vec<u64>; 4]) {
         }
         // a twin in the same place, put into Error by a refused call, reads the same
         if c.prefix.is_none() {
-            let twin = Instance::new(api);
+            let twin = Instance::of(api, interface);
             drive(&twin, c.at);
             if readable(c.at) {
                 read_all(&twin).unwrap();
@@ -1005,7 +1402,7 @@ fn check(api: &Api, c: &Case, state: Handle, reference: &[Vec<u64>; 4]) {
         }
         // only the calls legal in the Error state are accepted
         for f in Function::all() {
-            if !f.allowed_in(State::Error) {
+            if !f.allowed_in(interface, State::Error) {
                 let from = i.log.lock().unwrap().len();
                 assert_eq!(
                     call(&mut i, f, state.ptr()),
@@ -1049,11 +1446,10 @@ fn check(api: &Api, c: &Case, state: Handle, reference: &[Vec<u64>; 4]) {
     }
 }
 
-#[test]
-fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
-    let api = library();
-    let helper = Instance::new(&api);
-    drive(&helper, At::Stepping);
+/// A saved state (handle and serialized bytes) of a helper instance driven to `at`.
+fn helper_state(api: &Api, at: At) -> (Instance<'_>, C, &'static [c_char]) {
+    let helper = Instance::of(api, at.interface());
+    drive(&helper, at);
     let mut state: C = std::ptr::null_mut();
     let mut size = 0;
     // SAFETY: a live instance, slot and buffer.
@@ -1067,15 +1463,25 @@ fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
         );
         bytes
     };
+    (helper, state, bytes)
+}
+
+#[test]
+fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
+    let api = library();
+    let (helper, mut state, bytes) = helper_state(&api, At::Stepping);
+    let (me_helper, mut me_state, me_bytes) = helper_state(&api, At::MeContinuous);
     let handle = Handle(state as usize);
+    let me_handle = Handle(me_state as usize);
     let mut cases = Vec::new();
     value_cases(&mut cases);
     reference_cases(&mut cases);
     null_cases(&mut cases, handle, bytes);
     call_cases(&mut cases);
-    illegal_cases(&mut cases, handle);
-    let reference: [Vec<u64>; 4] = ALL_AT.map(|at| {
-        let i = Instance::new(&api);
+    me_cases(&mut cases, (handle, bytes), (me_handle, me_bytes));
+    illegal_cases(&mut cases, [handle, me_handle]);
+    let reference: [Vec<u64>; 9] = ALL_AT.map(|at| {
+        let i = Instance::of(&api, at.interface());
         drive(&i, at);
         continuation(&i, at)
     });
@@ -1087,7 +1493,7 @@ fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
             s.spawn(move || {
                 for c in part {
                     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                        check(api, c, handle, reference)
+                        check(api, c, [handle, me_handle], reference)
                     }));
                     if r.is_err() {
                         failed.lock().unwrap().push(c.what.clone());
@@ -1110,9 +1516,14 @@ fn every_bad_call_is_refused_logged_changes_nothing_and_recovers_exactly() {
     );
     assert!(cases.len() >= 300, "{} cases", cases.len());
     common::figures::check_readme("bad-input cases", cases.len() as u64);
-    // SAFETY: the helper's state, freed once.
+    // SAFETY: the helpers' states, freed once.
     ok(unsafe { (api.free_state)(helper.c, &mut state) }, "free");
-    drop(helper);
+    // SAFETY: as above.
+    ok(
+        unsafe { (api.free_state)(me_helper.c, &mut me_state) },
+        "free",
+    );
+    drop((helper, me_helper));
 }
 
 #[test]
@@ -1158,7 +1569,7 @@ fn every_function_with_a_null_instance_is_refused_and_touches_no_other_instance(
     drop(lib);
     assert_eq!(
         n + 3,
-        34,
+        44,
         "with fmi2Instantiate, fmi2GetVersion and fmi2GetTypesPlatform"
     );
     println!("NULL instance: {n} functions refused");
@@ -1232,20 +1643,14 @@ fn instantiate_refuses_bad_arguments_and_ignores_odd_resource_locations() {
             Some("does not match"),
         ),
         (
-            "Model Exchange",
-            c"x".as_ptr(),
-            0,
-            g,
-            &callbacks,
-            Some("fmuType 0 is not supported"),
-        ),
-        (
             "fmuType 2",
             c"x".as_ptr(),
             2,
             g,
             &callbacks,
-            Some("fmuType 2 is not supported"),
+            Some(
+                "fmuType 2 is not supported: railride offers fmi2ModelExchange = 0 and fmi2CoSimulation = 1",
+            ),
         ),
         (
             "fmuType -1",

@@ -170,13 +170,19 @@ fn damaged_serialized_states_are_refused_and_change_nothing() {
             "is not allowed",
         ),
     ];
-    for s in [0u8, 4, 8, 9, 10, 255] {
+    // Model Exchange's event and continuous-time modes (10, 11) are no Co-Simulation states
+    for s in [0u8, 4, 8, 9, 10, 11, 12, 255] {
         crafted.push(sealed(
             &format!("state byte {s}"),
             &move |b: &mut Vec<u8>| b[10] = s,
-            "is not a savable state",
+            "is not a savable CoSimulation state",
         ));
     }
+    crafted.push(sealed(
+        "continuous-time flag without its block",
+        &|b| b[11] |= 2,
+        "and a continuous-time block",
+    ));
     // the number of f64 values, from the header (a format may have more after them)
     let n_values = u32::from_le_bytes(good[12..16].try_into().unwrap()) as usize;
     for k in 0..n_values {
@@ -335,5 +341,124 @@ fn sealed_states_with_impossible_values_are_refused() {
         );
         assert_eq!((api.free_state)(i.c, &mut slot), 0);
     }
+    drop(i);
+}
+
+/// A Model Exchange state (in continuous-time mode, after integrator steps on the random
+/// rail, with a block closed): every truncation and bit flip refused, and resealed
+/// records with a Co-Simulation state byte, without the continuous-time flag or with a
+/// damaged continuous-time block; the instance unchanged and still integrating.
+#[test]
+fn damaged_model_exchange_states_are_refused() {
+    let api = library();
+    let i = Instance::in_state_of(
+        &api,
+        railride::fmi2::machine::Interface::ModelExchange,
+        State::ContinuousTimeMode,
+    );
+    let vrs = all_vrs();
+    let (mut x, mut dx) = ([0.0; NX], [0.0; NX]);
+    // SAFETY: valid pointers and lengths throughout.
+    let (good, saved) = unsafe {
+        for k in 0..200 {
+            assert_eq!((api.get_continuous_states)(i.c, x.as_mut_ptr(), NX), 0);
+            assert_eq!((api.get_derivatives)(i.c, dx.as_mut_ptr(), NX), 0);
+            for (x, d) in x.iter_mut().zip(dx) {
+                *x += 1e-3 * d;
+            }
+            assert_eq!((api.set_time)(i.c, (k + 1) as f64 * 1e-3), 0);
+            assert_eq!((api.set_continuous_states)(i.c, x.as_ptr(), NX), 0);
+            let (mut e, mut t) = (0, 0);
+            assert_eq!((api.completed_integrator_step)(i.c, 1, &mut e, &mut t), 0);
+        }
+        let mut saved: C = std::ptr::null_mut();
+        let mut size = 0;
+        assert_eq!((api.get_state)(i.c, &mut saved), 0);
+        assert_eq!((api.state_size)(i.c, saved, &mut size), 0);
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!((api.serialize)(i.c, saved, buf.as_mut_ptr(), size), 0);
+        (buf.iter().map(|b| *b as u8).collect::<Vec<u8>>(), saved)
+    };
+    assert_eq!(
+        good[11] & 2,
+        2,
+        "a Model Exchange state has the continuous-time block"
+    );
+    let read = || {
+        let mut v = vec![0.0; vrs.len()];
+        // SAFETY: valid pointers and lengths.
+        assert_eq!(
+            unsafe { (api.get_real)(i.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
+            0
+        );
+        v.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    };
+    let before = read();
+    let mut damaged: Vec<(String, Vec<u8>, &str)> = Vec::new();
+    for len in 0..good.len() {
+        damaged.push((
+            format!("truncated to {len}"),
+            good[..len].to_vec(),
+            "rejected",
+        ));
+    }
+    for bit in 0..good.len() * 8 {
+        let mut b = good.clone();
+        b[bit / 8] ^= 1 << (bit % 8);
+        damaged.push((format!("bit {bit} flipped"), b, "rejected"));
+    }
+    let sealed = |what: &str, edit: &dyn Fn(&mut Vec<u8>), why: &'static str| {
+        let mut b = good.clone();
+        edit(&mut b);
+        reseal(&mut b);
+        (what.to_string(), b, why)
+    };
+    // the continuous-time block: after the drive block, whose length follows the values
+    let n_values = u32::from_le_bytes(good[12..16].try_into().unwrap()) as usize;
+    let drive_len_at = 16 + 8 * n_values;
+    let drive_len = u32::from_le_bytes(good[drive_len_at..drive_len_at + 4].try_into().unwrap());
+    let block = drive_len_at + 4 + drive_len as usize + 4;
+    assert_eq!(&good[block..block + 4], b"RCT1");
+    damaged.extend([
+        sealed(
+            "Co-Simulation state byte",
+            &|b| b[10] = 3,
+            "is not a savable ModelExchange state",
+        ),
+        sealed("flag cleared", &|b| b[11] &= !2, " bytes"),
+        sealed("block tag", &|b| b[block] = b'X', "continuous-time part"),
+        sealed(
+            "committed time NaN",
+            &|b| b[block + 4..block + 12].copy_from_slice(&f64::NAN.to_le_bytes()),
+            "last completed step time",
+        ),
+    ]);
+    for (what, bytes, why) in &damaged {
+        let data = as_c(bytes);
+        let mut slot: C = std::ptr::null_mut();
+        let from = i.log.lock().unwrap().len();
+        // SAFETY: `data.len()` readable bytes and a NULL slot.
+        let st = unsafe { (api.deserialize)(i.c, data.as_ptr(), data.len(), &mut slot) };
+        assert_eq!(st, ERROR, "{what} was accepted");
+        assert!(slot.is_null(), "{what}: a state was created");
+        let log = i.log.lock().unwrap()[from..].to_vec();
+        assert!(
+            log.len() == 1 && log[0].2.contains(why),
+            "{what}: expected `{why}`, got {log:?}"
+        );
+    }
+    // SAFETY: a live state; then the instance integrates on.
+    unsafe {
+        assert_eq!((api.set_state)(i.c, saved), 0);
+        assert_eq!(read(), before);
+        assert_eq!((api.get_derivatives)(i.c, dx.as_mut_ptr(), NX), 0);
+        let mut saved = saved;
+        assert_eq!((api.free_state)(i.c, &mut saved), 0);
+    }
+    println!("Model Exchange: {} damaged states refused", damaged.len());
+    common::figures::check_readme(
+        "damaged Model Exchange states refused",
+        damaged.len() as u64,
+    );
     drop(i);
 }

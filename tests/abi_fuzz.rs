@@ -22,7 +22,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use railride::coach::Parameter;
 use railride::fmi::variables::{Binding, Causality, Variability, Variable, table};
-use railride::fmi2::machine::{Function, State};
+use railride::fmi2::machine::{Function, Interface, State};
 use std::ffi::{c_char, c_int};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 
@@ -525,7 +525,7 @@ impl<'a> Harness<'a> {
     fn check(&mut self, f: Function, valid: bool, status: c_int, log_from: usize) -> bool {
         self.calls += 1;
         let machine = self.machine();
-        let legal = f.allowed_in(machine);
+        let legal = f.allowed_in(Interface::CoSimulation, machine);
         let expected = if !legal || !valid {
             ERROR
         } else if f == Function::GetStringStatus {
@@ -563,7 +563,7 @@ impl<'a> Harness<'a> {
     /// Replays an accepted op on the reference (when legal in its state); its reads.
     fn replay(&mut self, op: &Op) -> Option<Reads> {
         let (f, _) = predict(self.t, &self.run, self.run.machine, op);
-        if !f.allowed_in(self.run.machine) {
+        if !f.allowed_in(Interface::CoSimulation, self.run.machine) {
             return None;
         }
         let (st, reads) = exec(self.api, self.t, self.reference.c, &self.run, op);
@@ -646,7 +646,8 @@ impl<'a> Harness<'a> {
                 let on = matches!(k, 0 | 2 | 4) as c_int;
                 // SAFETY: valid category strings.
                 let st = unsafe { (api.set_debug_logging)(c, on, cats.len(), cats.as_ptr()) };
-                let legal = Function::SetDebugLogging.allowed_in(self.machine());
+                let legal =
+                    Function::SetDebugLogging.allowed_in(Interface::CoSimulation, self.machine());
                 if self.check(Function::SetDebugLogging, *k != 5, st, from)
                     && legal
                     && matches!(k, 0 | 1 | 4)
@@ -744,7 +745,9 @@ impl<'a> Harness<'a> {
     /// is), after a last comparison of every variable.
     fn finish(mut self) {
         let machine = self.machine();
-        if Function::GetReal.allowed_in(machine) && Function::GetReal.allowed_in(self.run.machine) {
+        if Function::GetReal.allowed_in(Interface::CoSimulation, machine)
+            && Function::GetReal.allowed_in(Interface::CoSimulation, self.run.machine)
+        {
             let (st, reads) = exec(self.api, self.t, self.fuzz.c, &self.run, &Op::GetReal);
             assert_eq!(st, OK);
             let (st, expected) = exec(self.api, self.t, self.reference.c, &self.run, &Op::GetReal);

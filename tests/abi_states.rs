@@ -1,7 +1,7 @@
 //! The C ABI loaded with libloading from the packaged FMU: every function in every
-//! reachable state of the state machine against the one legality table
-//! (`railride::fmi2::machine::LEGAL`), saved-state corruption through the ABI, and many
-//! instances stepping on many threads.
+//! reachable state of the Co-Simulation and the Model Exchange state machines against the
+//! one legality table (`railride::fmi2::machine::LEGAL`), saved-state corruption through
+//! the ABI, and many instances stepping on many threads.
 //! The loader and the logging test host are in `tests/common/abi.rs`.
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 
@@ -10,50 +10,76 @@ mod common;
 use common::abi::*;
 use railride::coach::{Input, Observable, Parameter};
 use railride::fmi::variables::{Binding, table};
-use railride::fmi2::machine::{Function, State};
+use railride::fmi2::machine::{Function, Interface, State};
 use railride::model::parts::Axle;
 use railride::sim::Output;
 use std::ffi::c_char;
 
-#[test]
-fn every_function_in_every_reachable_state_follows_the_legality_table() {
-    let api = library();
-    let reachable = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::Terminated,
-        State::Error,
-    ];
-    let saver = Instance::in_state(&api, State::StepComplete);
-    let mut saved: C = std::ptr::null_mut();
-    // SAFETY: a live instance and a valid slot.
-    assert_eq!(unsafe { (api.get_state)(saver.c, &mut saved) }, 0);
+/// Every function in every state an instance of `interface` can reach, against the one
+/// legality table; `saved` is a state of that interface. Returns the number of cases.
+fn walk(api: &Api, interface: Interface, reachable: &[State], saved: C) -> usize {
     let mut cases = 0;
-    for state in reachable {
+    for &state in reachable {
         for f in Function::all() {
-            let mut i = Instance::in_state(&api, state);
+            let mut i = Instance::in_state_of(api, interface, state);
             let status = call(&mut i, f, saved);
             let refused = i
                 .messages()
                 .iter()
                 .any(|m| m == &format!("{} is not allowed in state {state:?}", f.c_name()));
-            if f.allowed_in(state) {
-                assert!(!refused, "{f:?} refused in {state:?}");
+            if f.allowed_in(interface, state) {
+                assert!(!refused, "{interface:?}: {f:?} refused in {state:?}");
             } else {
                 assert!(
                     refused && status == ERROR,
-                    "{f:?} in {state:?}: status {status}, log {:?}",
+                    "{interface:?}: {f:?} in {state:?}: status {status}, log {:?}",
                     i.messages()
                 );
             }
             cases += 1;
         }
     }
-    assert_eq!(cases, 5 * 31);
-    // SAFETY: the state is live and freed once.
-    assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, 0);
-    drop(saver);
+    cases
+}
+
+#[test]
+fn every_function_in_every_reachable_state_follows_the_legality_table() {
+    let api = library();
+    let mut cases = 0;
+    for (interface, reachable, running) in [
+        (
+            Interface::CoSimulation,
+            &[
+                State::Instantiated,
+                State::InitializationMode,
+                State::StepComplete,
+                State::Terminated,
+                State::Error,
+            ][..],
+            State::StepComplete,
+        ),
+        (
+            Interface::ModelExchange,
+            &[
+                State::Instantiated,
+                State::InitializationMode,
+                State::EventMode,
+                State::ContinuousTimeMode,
+                State::Terminated,
+                State::Error,
+            ][..],
+            State::ContinuousTimeMode,
+        ),
+    ] {
+        let saver = Instance::in_state_of(&api, interface, running);
+        let mut saved: C = std::ptr::null_mut();
+        // SAFETY: a live instance and a valid slot.
+        assert_eq!(unsafe { (api.get_state)(saver.c, &mut saved) }, 0);
+        cases += walk(&api, interface, reachable, saved);
+        // SAFETY: the state is live and freed once.
+        assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, 0);
+    }
+    assert_eq!(cases, (5 + 6) * 41);
 }
 
 #[test]

@@ -195,6 +195,9 @@ fn value_cases(out: &mut Vec<Case>) {
                     out.push(case(format!("{} after initialization", var.name), At::Stepping, "is a fixed parameter: it can only be set before fmi3ExitInitializationMode", set_f64(vec![vr], vec![var.start.unwrap()])));
                 }
             }
+            (VarType::Real, Causality::Local) => {
+                unreachable!("the FMI 3.0 Co-Simulation table has no continuous states")
+            }
             (VarType::Real, Causality::Output | Causality::Independent) => {
                 for at in ALL_AT {
                     let expect = if var.causality == Causality::Output {

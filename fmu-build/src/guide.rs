@@ -18,6 +18,12 @@ result = simulate_fmu("railride.fmu", stop_time=60, step_size=1e-3, output_inter
     output=["comfort.aw_C", "comfort.aw_B1", "comfort.aw_B2",
             "comfort.N_MV_C", "comfort.N_MV_B1", "comfort.N_MV_B2"])
 print(result["comfort.N_MV_C"][-1])</pre>
+<p>The same in Model Exchange, with fmpy's CVode integrating the coach (the FMU gives
+exact derivatives; its 5 s comfort blocks are time events):</p>
+<pre>result = simulate_fmu("railride.fmu", fmi_type="ModelExchange", solver="CVode",
+    relative_tolerance=1e-8, stop_time=60, output_interval=1e-3, record_events=False,
+    start_values={"track.source": 4, "vehicle.speed": 250 / 3.6},
+    output=["comfort.aw_C", "comfort.N_MV_C"])</pre>
 <p>Your own track: <code>track.source</code> = 1 (axles) and the four heights
 <code>track.eta_1..4</code> as inputs (axle 1 leads; axle j is d<sub>j</sub> ahead of
 the carbody centre, so it meets the rail d<sub>j</sub>/V earlier), or
@@ -30,7 +36,8 @@ held over the step. A controller sets <code>suspension.damping_factor_1/2</code>
 (1 = passive) or the actuator forces <code>suspension.force_1/2</code> between steps, from
 <code>carbody.vel_B1/_B2</code> and <code>suspension.stroke_rate_1/2</code>.</p>
 <p>From C or C++: unzip the FMU, <code>dlopen</code>
-<code>binaries/linux64/railride.so</code> and call the 34 standard FMI 2.0 functions
+<code>binaries/linux64/railride.so</code> and call the standard FMI 2.0 functions (all 44
+are exported; a co-simulation master needs these)
 (<code>fmi2Instantiate</code> with the GUID of <code>modelDescription.xml</code>,
 <code>fmi2SetupExperiment</code>, <code>fmi2EnterInitializationMode</code>, set parameters
 and inputs, <code>fmi2ExitInitializationMode</code>, then <code>fmi2SetReal</code>,

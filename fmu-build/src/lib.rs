@@ -5,12 +5,12 @@
 
 use std::path::{Path, PathBuf};
 
-use railride::coach::DEFAULT_STEP_S;
+use railride::coach::{Coach, DEFAULT_STEP_S, N_CONTINUOUS_STATES};
 use railride::fmi::MODEL_IDENTIFIER;
-use railride::fmi::structure::output_dependencies;
+use railride::fmi::structure::continuous_dependencies;
 use railride::fmi::variables::{
-    Causality, LOG_CATEGORIES, TRACK_SOURCE_TYPE, UNITS, VarType, Variability, Variable, guid,
-    table,
+    Binding, Causality, LOG_CATEGORIES, TRACK_SOURCE_TYPE, UNITS, VarType, Variability, Variable,
+    guid, table,
 };
 pub mod fmi3;
 pub mod guide;
@@ -69,18 +69,33 @@ pub const FMI2_FUNCTIONS: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-/// Outputs' direct dependencies on inputs as FMI 2.0 writes them (1-based
-/// ModelVariables indices), from the structure every railride FMU shares
-/// ([`output_dependencies`]: the coach's non-zero feedthrough and damping-dependent
-/// terms, under any track source).
-fn output_indices(vars: &[Variable]) -> Vec<(usize, String)> {
-    output_dependencies(vars)
+/// The direct dependencies of the outputs and the state derivatives as FMI 2.0 writes
+/// them (1-based ModelVariables indices): on the inputs (both interfaces) and the
+/// continuous states (Model Exchange), from the structure every railride FMU shares
+/// ([`continuous_dependencies`]: the coach's non-zero entries of A, B, C, D and the
+/// damping-dependent terms, under any track source). The value references are the
+/// positions in the table, so index = value reference + 1.
+fn dependency_indices(vars: &[Variable], keep: fn(Binding) -> bool) -> Vec<xml::Unknown> {
+    continuous_dependencies(vars)
         .into_iter()
+        .filter(|(vr, _)| keep(vars[*vr as usize].binding))
         .map(|(vr, deps)| {
             let list: Vec<String> = deps.iter().map(|k| (k + 1).to_string()).collect();
-            (vr as usize + 1, list.join(" "))
+            xml::Unknown {
+                index: vr as usize + 1,
+                dependencies: Some(list.join(" ")),
+            }
         })
         .collect()
+}
+
+/// The nominals of the default coach's continuous states.
+fn nominals() -> [f64; N_CONTINUOUS_STATES] {
+    let mut out = [0.0; N_CONTINUOUS_STATES];
+    Coach::new_continuous()
+        .nominals(&mut out)
+        .expect("the default coach has nominals");
+    out
 }
 
 /// The unit definitions of the table, as both model descriptions write them.
@@ -116,6 +131,14 @@ pub fn model_description() -> String {
     use xml::*;
     let vars = table();
     let units = unit_definitions();
+    let nominal = nominals();
+    // 1-based index of each state variable, for the `derivative` attributes
+    let state_index = |slot| {
+        vars.iter()
+            .position(|v| v.binding == Binding::State(slot))
+            .expect("every state is a variable")
+            + 1
+    };
     let variables = vars
         .iter()
         .map(|v| {
@@ -128,6 +151,8 @@ pub fn model_description() -> String {
                 variability: v.variability.as_str().into(),
                 initial: match v.causality {
                     Causality::Parameter => Some("exact".into()),
+                    // the run starts at the static equilibrium, computed at initialization
+                    Causality::Local => Some("calculated".into()),
                     _ => None,
                 },
                 real: (v.var_type == VarType::Real).then(|| Real {
@@ -136,6 +161,14 @@ pub fn model_description() -> String {
                     start: v.start,
                     min: v.range.as_ref().and_then(|r| bound(r.min_inclusive, r.min)),
                     max: v.range.as_ref().and_then(|r| bound(r.max_inclusive, r.max)),
+                    nominal: match v.binding {
+                        Binding::State(slot) => Some(nominal[slot.index()]),
+                        _ => None,
+                    },
+                    derivative: match v.binding {
+                        Binding::Derivative(slot) => Some(state_index(slot)),
+                        _ => None,
+                    },
                 }),
                 integer: (v.var_type == VarType::Integer).then(|| Integer {
                     start: v.start.map(|x| x as i32),
@@ -157,19 +190,22 @@ pub fn model_description() -> String {
             }
         })
         .collect();
-    let outputs: Vec<Unknown> = output_indices(&vars)
-        .into_iter()
-        .map(|(index, deps)| Unknown {
-            index,
-            dependencies: Some(deps),
-        })
-        .collect();
-    // Initial values of the outputs depend on inputs and parameters alike (the start is
-    // the static equilibrium): no dependencies attribute, i.e. "on all knowns".
-    let initial = outputs
+    let outputs = dependency_indices(&vars, |b| matches!(b, Binding::Output(_)));
+    let derivatives = dependency_indices(&vars, |b| matches!(b, Binding::Derivative(_)));
+    // Initial values of the outputs, states and derivatives depend on inputs and
+    // parameters alike (the start is the static equilibrium): no dependencies
+    // attribute, i.e. "on all knowns".
+    let initial = vars
         .iter()
-        .map(|u| Unknown {
-            index: u.index,
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(
+                v.binding,
+                Binding::Output(_) | Binding::State(_) | Binding::Derivative(_)
+            )
+        })
+        .map(|(i, _)| Unknown {
+            index: i + 1,
             dependencies: None,
         })
         .collect();
@@ -178,13 +214,25 @@ pub fn model_description() -> String {
         model_name: "railride".into(),
         guid: guid(),
         description: "Vertical ride comfort of a railway coach: flexible carbody on two \
-                      bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2"
+                      bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2 \
+                      (Model Exchange and Co-Simulation)"
             .into(),
         version: env!("CARGO_PKG_VERSION").into(),
         license: "MIT OR Apache-2.0".into(),
         generation_tool: "railride fmu-build".into(),
         variable_naming_convention: "structured".into(),
         number_of_event_indicators: 0,
+        model_exchange: ModelExchange {
+            model_identifier: MODEL_IDENTIFIER.into(),
+            needs_execution_tool: false,
+            // the profile records its input and the random rail moves its horizon there
+            completed_integrator_step_not_needed: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: true,
+        },
         co_simulation: CoSimulation {
             model_identifier: MODEL_IDENTIFIER.into(),
             needs_execution_tool: false,
@@ -232,6 +280,9 @@ pub fn model_description() -> String {
         model_variables: ModelVariables { variables },
         model_structure: ModelStructure {
             outputs: Unknowns { unknowns: outputs },
+            derivatives: Unknowns {
+                unknowns: derivatives,
+            },
             initial_unknowns: Unknowns { unknowns: initial },
         },
     };
@@ -246,9 +297,10 @@ pub fn header() -> String {
         "src/fmi2/abi/mod.rs",
         "RAILRIDE_H",
         "fmi2Functions.h",
-        "/* railride: FMI 2.0 co-simulation FMU of the vertical ride comfort of a railway\n \
-         * coach. Generated by `cargo run -p fmu-build` (cbindgen) from src/fmi2/abi;\n \
-         * do not edit. The types are the official ones from fmi2Functions.h. */",
+        "/* railride: FMI 2.0 FMU (Model Exchange and Co-Simulation) of the vertical ride\n \
+         * comfort of a railway coach. Generated by `cargo run -p fmu-build` (cbindgen)\n \
+         * from src/fmi2/abi; do not edit. The types are the official ones from\n \
+         * fmi2Functions.h. */",
     )
 }
 
@@ -328,7 +380,7 @@ pub fn documentation() -> String {
 <html lang="en"><head><meta charset="utf-8"><title>railride FMU</title>
 <style>body{{font-family:sans-serif;max-width:80em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;vertical-align:top}}</style>
 </head><body>
-<h1>railride {version}: FMI 2.0 co-simulation FMU</h1>
+<h1>railride {version}: FMI 2.0 FMU (Model Exchange and Co-Simulation)</h1>
 <p>Vertical ride comfort of a railway passenger coach: a flexible carbody (bounce, pitch,
 first vertical bending) on two bogies (bounce, pitch), excited by the track irregularity
 under its four axles. The carbody accelerations at the centre C and above the bogie pivots
@@ -349,6 +401,27 @@ respect to inputs are exact. Output derivatives of order 1 are available. FMU st
 saved, restored (also into another instance) and serialized (versioned,
 checksummed; {size} bytes plus the track source's state, about 28 kB with the random
 rail).</p>
+<h2>Model Exchange</h2>
+<p>The same binary, instantiated with <code>fmi2ModelExchange</code>, lets the host's own
+solver integrate the coach: {nx} continuous states (the variables <code>states.*</code>,
+each with its derivative <code>der(states.*)</code>): the 14 vehicle states (coordinates and
+generalised momenta), the 24 states of the three W<sub>ab</sub> filters, the distance
+<code>states.distance</code> (d/dt = <code>vehicle.speed</code>) and the integrals
+<code>states.aw2_integral_*</code> of a<sub>w</sub><sup>2</sup> over the current 5 s block.
+The derivatives are exact (A x + B u of the same system the Co-Simulation steps
+exponentiate), and so are the directional derivatives of derivatives and outputs with
+respect to states and inputs. The harmonic and random rails are functions of the distance
+state, exact at every evaluation; with <code>axles</code> the inputs are the host's values,
+with <code>profile</code> the leading input is recorded at every
+<code>fmi2CompletedIntegratorStep</code> and event and the trailing axles interpolate that
+record in distance. The 5 s block ends are time events
+(<code>nextEventTimeDefined</code>): there <code>comfort.rms5_*</code> and
+<code>comfort.N_MV_*</code> take the block's integral and the integrals restart at zero
+(<code>valuesOfContinuousStatesChanged</code>); <code>comfort.N_gauss_*</code> follows the
+integral over all time. There are no event indicators. Nominals
+(<code>fmi2GetNominalsOfContinuousStates</code>, and the <code>nominal</code> attributes) are
+each state's rms in a reference ride, so a relative tolerance means the same for all of
+them. Time must not go back behind the last completed integrator step or event.</p>
 <h2>Logging categories</h2><ul>{cats}</ul>
 <h2>Variables</h2>
 <table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>allowed</th><th>description</th></tr>
@@ -359,6 +432,7 @@ rail).</p>
         guide = guide::quick_start_html(),
         tunable = tunable,
         size = railride::coach::state::FIXED_SIZE,
+        nx = N_CONTINUOUS_STATES,
         cats = LOG_CATEGORIES
             .iter()
             .map(|(n, d)| format!("<li><code>{n}</code>: {}</li>", escape(d)))

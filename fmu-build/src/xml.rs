@@ -25,6 +25,8 @@ pub struct FmiModelDescription {
     pub variable_naming_convention: String,
     #[serde(rename = "@numberOfEventIndicators")]
     pub number_of_event_indicators: u32,
+    #[serde(rename = "ModelExchange")]
+    pub model_exchange: ModelExchange,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -39,6 +41,27 @@ pub struct FmiModelDescription {
     pub model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
+}
+
+/// `<ModelExchange>` capability flags.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@needsExecutionTool")]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    pub completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    pub can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    pub provides_directional_derivative: bool,
 }
 
 /// `<CoSimulation>` capability flags.
@@ -240,6 +263,15 @@ pub struct Real {
     pub min: Option<f64>,
     #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
     pub max: Option<f64>,
+    #[serde(rename = "@nominal", default, skip_serializing_if = "Option::is_none")]
+    pub nominal: Option<f64>,
+    /// 1-based index of the state this variable is the derivative of.
+    #[serde(
+        rename = "@derivative",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub derivative: Option<usize>,
 }
 
 /// `<ModelStructure>`.
@@ -247,6 +279,8 @@ pub struct Real {
 pub struct ModelStructure {
     #[serde(rename = "Outputs")]
     pub outputs: Unknowns,
+    #[serde(rename = "Derivatives")]
+    pub derivatives: Unknowns,
     #[serde(rename = "InitialUnknowns")]
     pub initial_unknowns: Unknowns,
 }

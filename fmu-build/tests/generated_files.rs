@@ -79,6 +79,8 @@ fn model_description_parses_back_and_matches_the_table() {
         .map(|u| u.index)
         .collect();
     assert_eq!(listed, outputs);
+    // InitialUnknowns: the outputs, the states and their derivatives (Model Exchange),
+    // in index order
     let initial: Vec<usize> = md
         .model_structure
         .initial_unknowns
@@ -86,22 +88,92 @@ fn model_description_parses_back_and_matches_the_table() {
         .iter()
         .map(|u| u.index)
         .collect();
-    assert_eq!(initial, outputs);
-    // weighted accelerations depend on no input directly, carbody accelerations on all
-    // (the four eta_j, track.eta for the profile source, forces and damping factors)
+    let expected: Vec<usize> = table
+        .iter()
+        .filter(|v| matches!(v.causality.as_str(), "output" | "local"))
+        .map(|v| v.vr as usize + 1)
+        .collect();
+    assert_eq!(initial, expected);
+    let index = |name: &str| table.iter().position(|v| v.name == name).unwrap() + 1;
+    let kind = |i: usize| table[i - 1].causality.as_str();
+    let deps_of = |u: &fmu_build::xml::Unknown| -> Vec<usize> {
+        u.dependencies
+            .as_deref()
+            .unwrap()
+            .split(' ')
+            .filter(|d| !d.is_empty())
+            .map(|d| d.parse().unwrap())
+            .collect()
+    };
+    // weighted accelerations depend on no input directly but on states, carbody
+    // accelerations on all inputs (the four eta_j, track.eta for the profile source,
+    // forces and damping factors) and on states, a coordinate on its own state only
     for u in &md.model_structure.outputs.unknowns {
         let name = &table[u.index - 1].name;
-        let deps = u.dependencies.as_deref().unwrap();
-        if name.starts_with("comfort.") || name.starts_with("coordinates.") {
-            assert_eq!(deps, "", "{name}");
+        let deps = deps_of(u);
+        let inputs = deps.iter().filter(|d| kind(**d) == "input").count();
+        let states = deps.iter().filter(|d| kind(**d) == "local").count();
+        assert_eq!(
+            inputs + states,
+            deps.len(),
+            "{name}: only inputs and states"
+        );
+        if name.starts_with("comfort.aw_") {
+            // W_ab is strictly proper and its last section (16 Hz, numerator of degree 1)
+            // has no feedthrough: a_w is that section's two states
+            assert_eq!((inputs, states), (0, 2), "{name}: the last filter section");
+        }
+        if let Some(coordinate) = name.strip_prefix("coordinates.") {
+            assert_eq!(deps, [index(&format!("states.{coordinate}"))], "{name}");
         }
         if name.starts_with("carbody.acc_") {
-            assert_eq!(deps.split(' ').count(), 9, "{name}");
-            let eta = table.iter().position(|v| v.name == "track.eta").unwrap() + 1;
-            assert!(deps.split(' ').any(|d| d == eta.to_string()), "{name}");
+            assert_eq!(inputs, 9, "{name}");
+            assert!(deps.contains(&index("track.eta")), "{name}");
         }
-        if name.starts_with("track.distance") {
-            assert_eq!(deps, "", "{name}");
+        if name == "track.distance" {
+            assert_eq!(deps, [index("states.distance")], "{name}");
+        }
+        if name.starts_with("comfort.N_MV") || name.starts_with("comfort.rms5") {
+            assert!(deps.is_empty(), "{name}");
+        }
+    }
+    // every derivative names its state, in the order of the states
+    let derivatives: Vec<usize> = md
+        .model_structure
+        .derivatives
+        .unknowns
+        .iter()
+        .map(|u| u.index)
+        .collect();
+    assert_eq!(derivatives.len(), railride::coach::N_CONTINUOUS_STATES);
+    for (u, d) in md
+        .model_structure
+        .derivatives
+        .unknowns
+        .iter()
+        .zip(&derivatives)
+    {
+        let var = &md.model_variables.variables[d - 1];
+        let state = var.real.as_ref().unwrap().derivative.unwrap();
+        let state_var = &md.model_variables.variables[state - 1];
+        assert_eq!(var.name, format!("der({})", state_var.name));
+        assert!(state_var.real.as_ref().unwrap().nominal.unwrap() > 0.0);
+        let deps = deps_of(u);
+        match state_var.name.as_str() {
+            // d z_c / dt = (M^-1 y2)_z_c: its own momentum only
+            "states.z_c" => assert_eq!(deps, [index("states.momentum_z_c")]),
+            "states.distance" => assert!(deps.is_empty()),
+            // a_w^2: the two states a_w is made of
+            "states.aw2_integral_B1" => assert_eq!(deps.len(), 2),
+            // the front bogie's momentum sees the rail (through the distance), the
+            // axle inputs of its axles, the leading input, the force and damping
+            "states.momentum_z_b1" => {
+                for input in ["track.eta_1", "track.eta_2", "track.eta", "states.distance"] {
+                    assert!(deps.contains(&index(input)), "{input}");
+                }
+                assert!(!deps.contains(&index("track.eta_4")));
+            }
+            _ => {}
         }
     }
     assert_eq!(md.default_experiment.step_size, 1e-3);
@@ -138,7 +210,12 @@ fn fmi3_model_description_has_the_fmi2_variables_with_fmi3_types_and_words() {
     use fmu_build::xml3::{Variable, parse};
     let text = fmu_build::fmi3::model_description();
     let md = parse(&text).unwrap();
-    let fmi2 = railride::fmi::variables::table();
+    // every FMI 2.0 variable but the continuous states and their derivatives (FMI 2.0
+    // Model Exchange's, after all the others)
+    let fmi2: Vec<_> = railride::fmi::variables::table()
+        .into_iter()
+        .filter(|v| v.causality != railride::fmi::variables::Causality::Local)
+        .collect();
     let vars = &md.model_variables.variables;
     // the same variables and value references, then the independent variable time
     assert_eq!(vars.len(), fmi2.len() + 1);
@@ -180,6 +257,7 @@ fn fmi3_model_description_has_the_fmi2_variables_with_fmi3_types_and_words() {
     // the ModelStructure lists every output with its dependencies, as the FMI 2.0
     // description does (value references instead of 1-based indices)
     let two = xml::parse(&model_description()).unwrap();
+    let fmi2_all = railride::fmi::variables::table();
     assert_eq!(
         md.model_structure.outputs.len(),
         two.model_structure.outputs.unknowns.len()
@@ -198,7 +276,19 @@ fn fmi3_model_description_has_the_fmi2_variables_with_fmi3_types_and_words() {
             .split_whitespace()
             .map(|d| (d.parse::<usize>().unwrap() + 1).to_string())
             .collect();
-        assert_eq!(shifted.join(" "), o2.dependencies.clone().unwrap());
+        // FMI 2.0's also list the continuous states (Model Exchange), FMI 3.0
+        // Co-Simulation's only the inputs
+        let inputs: Vec<&str> = o2
+            .dependencies
+            .as_deref()
+            .unwrap()
+            .split_whitespace()
+            .filter(|d| {
+                let vr = d.parse::<usize>().unwrap() - 1;
+                fmi2_all[vr].causality != railride::fmi::variables::Causality::Local
+            })
+            .collect();
+        assert_eq!(shifted.join(" "), inputs.join(" "));
     }
     assert_eq!(
         md.model_structure.initial_unknowns.len(),

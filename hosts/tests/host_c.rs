@@ -2,7 +2,7 @@
 //! `gcc -std=c11 -Wall -Wextra -Werror -pedantic` against fmpy's official FMI 2.0 and
 //! 3.0 headers and the generated include/railride.h and include/railride_fmi3.h, run on
 //! the library of each packaged FMU under valgrind: no errors, nothing lost. Also
-//! `nm -D`: the library exports exactly the 34 FMI 2.0 functions and the 75 FMI 3.0
+//! `nm -D`: the library exports exactly the 44 FMI 2.0 functions and the 75 FMI 3.0
 //! functions, and both FMUs carry the same binary.
 
 mod common;
@@ -148,8 +148,9 @@ fn fmi3_functions() -> Vec<String> {
     names
 }
 
-/// The 34 names of the FMI 2.0 standard (common and co-simulation functions).
-fn fmu_functions() -> [&'static str; 34] {
+/// The 44 names of the FMI 2.0 standard (common, co-simulation and model exchange
+/// functions).
+fn fmu_functions() -> [&'static str; 44] {
     [
         "fmi2GetTypesPlatform",
         "fmi2GetVersion",
@@ -185,5 +186,15 @@ fn fmu_functions() -> [&'static str; 34] {
         "fmi2GetIntegerStatus",
         "fmi2GetBooleanStatus",
         "fmi2GetStringStatus",
+        "fmi2EnterEventMode",
+        "fmi2NewDiscreteStates",
+        "fmi2EnterContinuousTimeMode",
+        "fmi2CompletedIntegratorStep",
+        "fmi2SetTime",
+        "fmi2SetContinuousStates",
+        "fmi2GetEventIndicators",
+        "fmi2GetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2GetNominalsOfContinuousStates",
     ]
 }

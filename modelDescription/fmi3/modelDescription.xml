@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="railride" instantiationToken="{0887cdcd-b33b-b85f-1bbe-8009451f019f}" description="Vertical ride comfort of a railway coach: flexible carbody on two bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2" version="0.1.0" license="MIT OR Apache-2.0" generationTool="railride fmu-build" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="railride" instantiationToken="{fb8727f1-5271-69ab-aac2-269d420a19ab}" description="Vertical ride comfort of a railway coach: flexible carbody on two bogies (7 DOF) with EN 12299 W_ab-weighted accelerations at C, B1, B2" version="0.1.0" license="MIT OR Apache-2.0" generationTool="railride fmu-build" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="railride" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" canHandleVariableCommunicationStepSize="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -50,6 +50,21 @@
     </Unit>
     <Unit name="rad.m">
       <BaseUnit m="1" rad="1"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m2/s3">
+      <BaseUnit m="2" s="-3"/>
+    </Unit>
+    <Unit name="m2/s4">
+      <BaseUnit m="2" s="-4"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -139,13 +154,13 @@
     <Float64 name="track.eta_applied_4" valueReference="68" description="Irregularity applied under axle 4 at the current time, from whichever source feeds the axles" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="comfort.rms5_C" valueReference="69" description="rms of comfort.aw_C (at the carbody centre C) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete" unit="m/s2"/>
     <Float64 name="comfort.N_MV_C" valueReference="70" description="EN 12299 standard method, vertical part, at the carbody centre C: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_C so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete" unit="1"/>
-    <Float64 name="comfort.N_gauss_C" valueReference="71" description="Gaussian estimate of N_MV at the carbody centre C, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_C over every step so far; 0 before the first step" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.N_gauss_C" valueReference="71" description="Gaussian estimate of N_MV at the carbody centre C, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_C over the run so far (over every step in Co-Simulation, from the integrals of aw^2 in Model Exchange); 0 before the first step" causality="output" variability="continuous" unit="1"/>
     <Float64 name="comfort.rms5_B1" valueReference="72" description="rms of comfort.aw_B1 (above the front bogie pivot B1) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete" unit="m/s2"/>
     <Float64 name="comfort.N_MV_B1" valueReference="73" description="EN 12299 standard method, vertical part, above the front bogie pivot B1: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_B1 so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete" unit="1"/>
-    <Float64 name="comfort.N_gauss_B1" valueReference="74" description="Gaussian estimate of N_MV above the front bogie pivot B1, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B1 over every step so far; 0 before the first step" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.N_gauss_B1" valueReference="74" description="Gaussian estimate of N_MV above the front bogie pivot B1, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B1 over the run so far (over every step in Co-Simulation, from the integrals of aw^2 in Model Exchange); 0 before the first step" causality="output" variability="continuous" unit="1"/>
     <Float64 name="comfort.rms5_B2" valueReference="75" description="rms of comfort.aw_B2 (above the rear bogie pivot B2) over the last completed 5 s block (blocks [5k, 5k + 5) s from the first step); 0 until the first block completes" causality="output" variability="discrete" unit="m/s2"/>
     <Float64 name="comfort.N_MV_B2" valueReference="76" description="EN 12299 standard method, vertical part, above the rear bogie pivot B2: 6 times the 95th percentile (linear interpolation, type 7) of all completed 5 s block rms values of comfort.aw_B2 so far (the standard takes 60 blocks, 5 min); 0 until the first block completes" causality="output" variability="discrete" unit="1"/>
-    <Float64 name="comfort.N_gauss_B2" valueReference="77" description="Gaussian estimate of N_MV above the rear bogie pivot B2, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B2 over every step so far; 0 before the first step" causality="output" variability="discrete" unit="1"/>
+    <Float64 name="comfort.N_gauss_B2" valueReference="77" description="Gaussian estimate of N_MV above the rear bogie pivot B2, as in the frequency-domain study: 6 * 1.6449 * rms of comfort.aw_B2 over the run so far (over every step in Co-Simulation, from the integrals of aw^2 in Model Exchange); 0 before the first step" causality="output" variability="continuous" unit="1"/>
     <Float64 name="time" valueReference="78" description="Simulation time (the independent variable)" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>

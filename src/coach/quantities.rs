@@ -239,11 +239,25 @@ pub enum Observable {
 }
 
 impl Observable {
-    /// Whether it changes only at communication points (the statistics) rather than
-    /// continuously.
+    /// Whether it changes only at communication points and events (the block
+    /// statistics rms5 and N_MV) rather than continuously (everything else: N_gauss too,
+    /// which in continuous time follows the current block's integral).
     pub fn discrete(self) -> bool {
-        matches!(self, Observable::Comfort(..))
+        match self {
+            Observable::Comfort(what, _) => block_statistic(what),
+            _ => false,
+        }
     }
+}
+
+/// Whether a comfort output is a block statistic. Out of line on purpose: inlined into
+/// [`Observable::discrete`], LLVM tested the byte of `what` before the variant, and for
+/// the other variants that byte is uninitialised padding, a conditional jump on
+/// uninitialised memory that valgrind reports in the C hosts (harmless in itself, but
+/// the hosts' tests accept no valgrind errors).
+#[inline(never)]
+fn block_statistic(what: ComfortOutput) -> bool {
+    what != ComfortOutput::NGauss
 }
 
 impl Observable {

@@ -4,8 +4,10 @@
 //! single source of the model descriptions and the documentation; the names, defaults
 //! and ranges in it come from the coach's quantities ([`crate::coach::quantities`]).
 
+pub(crate) mod continuous;
 pub(crate) mod model;
 pub(crate) mod names;
+pub(crate) mod state_vars;
 pub mod structure;
 pub(crate) mod track_vars;
 pub mod variables;

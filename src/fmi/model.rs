@@ -7,9 +7,13 @@
 //! the coach's to check. How a message names functions and types is the layer's
 //! ([`Names`]): FMI 2.0 says `fmi2SetInteger`, FMI 3.0 `fmi3SetInt32`.
 
-use crate::coach::{Coach, CoachState, Frame, Input, Lifecycle, Observable, Setting};
+use crate::coach::{
+    Coach, CoachState, ContinuousState, EventUpdate, Frame, Input, Known, Lifecycle,
+    N_CONTINUOUS_STATES, Observable, Setting, Unknown,
+};
 use crate::error::Error;
 use crate::fmi::FmiError;
+use crate::fmi::continuous::{known_of, unknown_of};
 use crate::fmi::variables::{Binding, Causality, VarType, Variability, Variable, table};
 use crate::sim::system::NY;
 
@@ -29,6 +33,8 @@ pub struct TypeNames {
 pub struct Names {
     /// The function after which fixed parameters are frozen.
     pub exit_initialization: &'static str,
+    /// The function that sets the continuous states (Model Exchange).
+    pub set_states: &'static str,
     /// What the variables are called in the message of an unknown value reference
     /// ("Real variables").
     pub variables: &'static str,
@@ -75,6 +81,16 @@ impl Default for Model {
 impl Model {
     /// The model addressed by `table` (FMI 3.0's adds `time`).
     pub fn with_table(table: Vec<Variable>) -> Self {
+        Self::with_coach(table, Coach::new())
+    }
+
+    /// The model of a coach whose host integrates it (Model Exchange), addressed by
+    /// `table`.
+    pub fn continuous_with_table(table: Vec<Variable>) -> Self {
+        Self::with_coach(table, Coach::new_continuous())
+    }
+
+    fn with_coach(table: Vec<Variable>, coach: Coach) -> Self {
         let output_slots = table
             .iter()
             .map(|v| match v.binding {
@@ -83,7 +99,7 @@ impl Model {
             })
             .collect();
         Self {
-            coach: Coach::new(),
+            coach,
             table,
             output_slots,
         }
@@ -132,8 +148,9 @@ impl Model {
         })
     }
 
-    /// A variable that may be set: not an output, not a fixed parameter after
-    /// initialization (`before_init` says whether initialization is still to end).
+    /// A variable that may be set: not an output, not a continuous state or derivative,
+    /// not a fixed parameter after initialization (`before_init` says whether
+    /// initialization is still to end).
     fn settable(&self, names: &Names, vr: u32, before_init: bool) -> Result<&Variable, FmiError> {
         let var = self.variable(names, vr)?;
         let name = &var.name;
@@ -141,6 +158,20 @@ impl Model {
             return Err(FmiError(format!(
                 "{name} (value reference {vr}) is an output and cannot be set"
             )));
+        }
+        match var.binding {
+            Binding::State(_) => {
+                return Err(FmiError(format!(
+                    "{name} (value reference {vr}) is a continuous state: set it with {}",
+                    names.set_states
+                )));
+            }
+            Binding::Derivative(_) => {
+                return Err(FmiError(format!(
+                    "{name} (value reference {vr}) is a state derivative and cannot be set"
+                )));
+            }
+            _ => {}
         }
         if var.causality == Causality::Independent {
             return Err(FmiError(format!(
@@ -197,6 +228,22 @@ impl Model {
         }
     }
 
+    /// Model Exchange's continuous-time mode: only inputs may be set (tunable parameters
+    /// change at events, where the host expects discontinuities).
+    pub fn check_only_inputs(&self, names: &Names, vrs: &[u32]) -> Result<(), FmiError> {
+        for vr in vrs {
+            let var = self.variable(names, *vr)?;
+            if var.causality == Causality::Parameter {
+                return Err(FmiError(format!(
+                    "{} (value reference {vr}) is a parameter: in continuous-time mode only \
+                     inputs can be set (tunable parameters in event mode)",
+                    var.name
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// Sets Real parameters and inputs: every value is checked before any is stored.
     pub fn set_reals(
         &mut self,
@@ -231,19 +278,30 @@ impl Model {
         vrs: &[u32],
         out: &mut [f64],
     ) -> Result<(), FmiError> {
-        let mut any_output = false;
+        let (mut any_output, mut any_derivative) = (false, false);
         for vr in vrs {
             let var = self.variable(names, *vr)?;
             if var.var_type != VarType::Real {
                 return Err(Self::wrong_type(names, var, false));
             }
             any_output |= var.causality == Causality::Output;
+            any_derivative |= matches!(var.binding, Binding::Derivative(_));
         }
         let y = if any_output {
             *self.coach.outputs()?
         } else {
             [0.0; NY]
         };
+        let mut dx = [0.0; N_CONTINUOUS_STATES];
+        if any_derivative {
+            if self.coach.is_continuous() {
+                self.coach.derivatives(&mut dx)?;
+            } else {
+                for slot in ContinuousState::all() {
+                    dx[slot.index()] = self.coach.state_derivative(slot)?;
+                }
+            }
+        }
         let (table, slots) = (&self.table, &self.output_slots);
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let vr = *vr as usize;
@@ -253,6 +311,8 @@ impl Model {
                 (None, Binding::Input(i)) => self.coach.input(i),
                 (None, Binding::Output(q)) => self.coach.observed(q),
                 (None, Binding::Time) => self.coach.time_s(),
+                (None, Binding::State(s)) => self.coach.continuous_state(s),
+                (None, Binding::Derivative(s)) => dx[s.index()],
                 (None, Binding::Integer(_)) => unreachable!("checked above: a Real"),
             };
         }
@@ -398,7 +458,8 @@ impl Model {
     }
 
     /// Exact partial derivatives of outputs with respect to inputs, times `seeds`
-    /// (J v).
+    /// (J v); for a coach in continuous time also of the state derivatives, and with
+    /// respect to the continuous states (A, B, C, D).
     pub fn directional_derivative(
         &mut self,
         names: &Names,
@@ -407,6 +468,19 @@ impl Model {
         seeds: &[f64],
         out: &mut [f64],
     ) -> Result<(), FmiError> {
+        if self.coach.is_continuous() {
+            let unknowns: Vec<Unknown> = unknowns
+                .iter()
+                .map(|vr| unknown_of(self.variable(names, *vr)?))
+                .collect::<Result<_, _>>()?;
+            let knowns: Vec<Known> = knowns
+                .iter()
+                .map(|vr| known_of(self.variable(names, *vr)?))
+                .collect::<Result<_, _>>()?;
+            return Ok(self
+                .coach
+                .continuous_directional_derivative(&unknowns, &knowns, seeds, out)?);
+        }
         let (unknowns, knowns) = self.unknowns_and_knowns(names, unknowns, knowns)?;
         Ok(self
             .coach
@@ -437,5 +511,45 @@ impl Model {
     /// Restores a decoded state at the point of its life the layer's frame says.
     pub fn restore(&mut self, saved: &CoachState, lifecycle: Lifecycle) {
         self.coach.restore(saved, lifecycle);
+    }
+
+    /// Whether the host integrates this coach (Model Exchange).
+    pub fn is_continuous(&self) -> bool {
+        self.coach.is_continuous()
+    }
+
+    /// The continuous states.
+    pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        Ok(self.coach.continuous_states(out)?)
+    }
+
+    /// Sets the continuous states.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmiError> {
+        Ok(self.coach.set_continuous_states(x)?)
+    }
+
+    /// The derivatives of the continuous states.
+    pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        Ok(self.coach.derivatives(out)?)
+    }
+
+    /// The nominals of the continuous states.
+    pub fn nominals(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        Ok(self.coach.nominals(out)?)
+    }
+
+    /// Sets the time of a coach in continuous time.
+    pub fn set_time(&mut self, t_s: f64) -> Result<(), FmiError> {
+        Ok(self.coach.set_time(t_s)?)
+    }
+
+    /// Handles an event now (block ends, commits); what changed and the next time event.
+    pub fn event_update(&mut self) -> Result<EventUpdate, FmiError> {
+        Ok(self.coach.event_update()?)
+    }
+
+    /// The host completed an integrator step: commits; whether an event is needed now.
+    pub fn completed_integrator_step(&mut self) -> Result<bool, FmiError> {
+        Ok(self.coach.completed_integrator_step()?)
     }
 }

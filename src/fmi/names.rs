@@ -87,7 +87,7 @@ pub struct UnitDef {
 }
 
 /// Every unit the table uses.
-pub const UNITS: [UnitDef; 15] = [
+pub const UNITS: [UnitDef; 20] = [
     UnitDef {
         name: "1",
         exponents: [0, 0, 0, 0],
@@ -161,6 +161,31 @@ pub const UNITS: [UnitDef; 15] = [
     UnitDef {
         name: "rad.m",
         exponents: [0, 1, 0, 1],
+        display: &[],
+    },
+    UnitDef {
+        name: "N.s",
+        exponents: [1, 1, -1, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m.s",
+        exponents: [1, 2, -1, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m",
+        exponents: [1, 2, -2, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "m2/s3",
+        exponents: [0, 2, -3, 0],
+        display: &[],
+    },
+    UnitDef {
+        name: "m2/s4",
+        exponents: [0, 2, -4, 0],
         display: &[],
     },
 ];

@@ -114,8 +114,9 @@ pub(super) fn push_track_and_comfort(entries: &mut Vec<Entry>) {
             None,
             format!(
                 "Gaussian estimate of N_MV {at}, as in the frequency-domain study: \
-                 6 * 1.6449 * rms of comfort.aw_{name} over every step so far; 0 before \
-                 the first step"
+                 6 * 1.6449 * rms of comfort.aw_{name} over the run so far (over every \
+                 step in Co-Simulation, from the integrals of aw^2 in Model Exchange); 0 \
+                 before the first step"
             ),
         );
     }

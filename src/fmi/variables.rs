@@ -6,7 +6,7 @@
 //! variables are Reals; `track.source` is an Enumeration and `track.seed` an Integer
 //! (both set and read with fmi2SetInteger / fmi2GetInteger).
 
-use crate::coach::{Input, IntegerParameter, Observable, Parameter};
+use crate::coach::{ContinuousState, Input, IntegerParameter, Observable, Parameter};
 use crate::error::Range;
 use crate::model::params::VehicleParam;
 use crate::model::parts::{Axle, Bogie};
@@ -67,6 +67,8 @@ pub enum Causality {
     Output,
     /// The independent variable, time (declared by the FMI 3.0 FMU only).
     Independent,
+    /// Internal: the continuous states and their derivatives.
+    Local,
 }
 
 impl Causality {
@@ -77,6 +79,7 @@ impl Causality {
             Causality::Input => "input",
             Causality::Output => "output",
             Causality::Independent => "independent",
+            Causality::Local => "local",
         }
     }
 }
@@ -118,7 +121,7 @@ pub enum Variability {
     Fixed,
     /// May change at communication points.
     Tunable,
-    /// Changes only at communication points (the comfort statistics).
+    /// Changes only at communication points and events (the comfort block statistics).
     Discrete,
     /// Changes continuously.
     Continuous,
@@ -149,6 +152,10 @@ pub enum Binding {
     Output(Observable),
     /// The coach's time (the FMI 3.0 FMU's independent variable).
     Time,
+    /// A continuous state.
+    State(ContinuousState),
+    /// The time derivative of a continuous state.
+    Derivative(ContinuousState),
 }
 
 impl Binding {
@@ -167,6 +174,7 @@ impl Binding {
             Binding::Input(_) => Causality::Input,
             Binding::Output(_) => Causality::Output,
             Binding::Time => Causality::Independent,
+            Binding::State(_) | Binding::Derivative(_) => Causality::Local,
         }
     }
 
@@ -175,7 +183,11 @@ impl Binding {
             Binding::Parameter(p) if p.tunable() => Variability::Tunable,
             Binding::Parameter(_) | Binding::Integer(_) => Variability::Fixed,
             Binding::Output(q) if q.discrete() => Variability::Discrete,
-            Binding::Input(_) | Binding::Output(_) | Binding::Time => Variability::Continuous,
+            Binding::Input(_)
+            | Binding::Output(_)
+            | Binding::Time
+            | Binding::State(_)
+            | Binding::Derivative(_) => Variability::Continuous,
         }
     }
 
@@ -186,6 +198,8 @@ impl Binding {
             Binding::Input(i) => i.name().into(),
             Binding::Output(q) => q.name(),
             Binding::Time => "time".into(),
+            Binding::State(s) => s.name(),
+            Binding::Derivative(s) => format!("der({})", s.name()),
         }
     }
 
@@ -194,7 +208,7 @@ impl Binding {
             Binding::Parameter(p) => Some(p.default_value()),
             Binding::Integer(p) => Some(f64::from(p.default_value())),
             Binding::Input(i) => Some(i.start_value()),
-            Binding::Output(_) | Binding::Time => None,
+            Binding::Output(_) | Binding::Time | Binding::State(_) | Binding::Derivative(_) => None,
         }
     }
 
@@ -203,7 +217,7 @@ impl Binding {
             Binding::Parameter(p) => Some(p.range()),
             Binding::Integer(p) => Some(p.range()),
             Binding::Input(i) => Some(i.range()),
-            Binding::Output(_) | Binding::Time => None,
+            Binding::Output(_) | Binding::Time | Binding::State(_) | Binding::Derivative(_) => None,
         }
     }
 }
@@ -261,9 +275,18 @@ impl Entry {
 
 /// Every variable, value reference = position. Names, causality, variability, start
 /// values and ranges come from the binding (the coach's quantities); the table adds the
-/// value reference, the unit and the description.
+/// value reference, the unit and the description. The continuous states and their
+/// derivatives come last (FMI 2.0 Model Exchange), so no earlier value reference moved.
 pub fn table() -> Vec<Variable> {
-    let mut entries: Vec<Entry> = Vec::with_capacity(80);
+    let mut entries = base_entries();
+    super::state_vars::push_states_and_derivatives(&mut entries);
+    variables(entries)
+}
+
+/// The parameters, inputs, outputs, track and comfort variables: what every interface
+/// has.
+fn base_entries() -> Vec<Entry> {
+    let mut entries: Vec<Entry> = Vec::with_capacity(180);
     for p in VehicleParam::all() {
         let spec = p.spec();
         entries.push(Entry::new(
@@ -333,14 +356,15 @@ pub fn table() -> Vec<Variable> {
         ));
     }
     super::track_vars::push_track_and_comfort(&mut entries);
-    variables(entries)
+    entries
 }
 
-/// [`table`] and, after its last variable, the independent variable `time` [s], which
-/// FMI 3.0 hosts expect declared (FMI 2.0 declares none): the FMI 3.0 FMU's variables,
-/// with the same value references for all the others.
+/// The variables every interface has and, after the last of them, the independent
+/// variable `time` [s], which FMI 3.0 hosts expect declared (FMI 2.0 declares none):
+/// the FMI 3.0 Co-Simulation FMU's variables, with the same value references as in
+/// [`table`] for all the others (it has no continuous states).
 pub fn table_with_time() -> Vec<Variable> {
-    let mut t = table();
+    let mut t = variables(base_entries());
     // no unit: the FMI 2.0 model description, which shares UNITS, declares no seconds
     let time = Entry::new(
         Binding::Time,
@@ -393,7 +417,10 @@ mod tests {
                 assert!(unit.display.iter().any(|(n, _)| *n == d), "{}", v.name);
             }
             assert!(!v.description.is_empty());
-            assert_eq!(v.start.is_some(), v.causality != Causality::Output);
+            assert_eq!(
+                v.start.is_some(),
+                matches!(v.causality, Causality::Parameter | Causality::Input)
+            );
         }
         assert!(guid().starts_with('{') && guid().len() == 38);
     }

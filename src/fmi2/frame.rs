@@ -1,10 +1,12 @@
 //! The FMI 2.0 framing of saved FMU states: the coach's byte format
 //! ([`crate::coach::state`]) with this layer's magic, and the state machine's state in
-//! its state byte, which also says where the coach was in its life.
+//! its state byte, which also says where the coach was in its life. Whether a state is
+//! a Model Exchange or a Co-Simulation one is the coach's to say (a coach in continuous
+//! time saves its continuous part); the state byte must be a state of that interface.
 
 use crate::coach::{CoachState, Lifecycle};
 use crate::fmi::FmiError;
-use crate::fmi2::machine::State;
+use crate::fmi2::machine::{Interface, State};
 
 /// Magic bytes at the start of every saved FMI 2.0 state.
 pub const STATE_MAGIC: [u8; 8] = *b"RRFMU2ST";
@@ -18,16 +20,38 @@ pub(crate) fn lifecycle_of(state: State) -> Lifecycle {
     }
 }
 
-/// Checks a serialized FMI 2.0 state: the coach's part and the state machine's byte
-/// (a state can be saved in every state but Error, Fatal and StepInProgress).
-pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State), FmiError> {
+/// Checks a serialized FMI 2.0 state: the coach's part and the state machine's byte (a
+/// state can be saved in every state of its interface but Error, Fatal and
+/// StepInProgress). Returns the interface it was saved by.
+pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State, Interface), FmiError> {
     let (coach, byte) = CoachState::decode(bytes, &STATE_MAGIC)?;
+    let interface = if coach.continuous.is_some() {
+        Interface::ModelExchange
+    } else {
+        Interface::CoSimulation
+    };
     let machine = State::from_u8(byte)
+        .filter(|s| State::of(interface).contains(s))
         .filter(|s| !matches!(s, State::Error | State::Fatal | State::StepInProgress))
         .ok_or_else(|| {
             FmiError(format!(
-                "serialized FMU state rejected: state byte {byte} is not a savable state"
+                "serialized FMU state rejected: state byte {byte} is not a savable \
+                 {interface:?} state"
             ))
         })?;
-    Ok((coach, machine))
+    Ok((coach, machine, interface))
+}
+
+/// A saved state restores only into an instance of the interface that saved it: a
+/// Co-Simulation state has no continuous part, a Model Exchange one a committed time
+/// and integrals that a stepping coach has no place for.
+pub(crate) fn same_interface(saved: Interface, this: Interface) -> Result<(), FmiError> {
+    if saved == this {
+        Ok(())
+    } else {
+        Err(FmiError(format!(
+            "serialized FMU state rejected: it was saved by a {saved:?} instance, this is a \
+             {this:?} instance"
+        )))
+    }
 }

@@ -1,9 +1,23 @@
-//! The FMI 2.0 co-simulation state machine (FMI 2.0.4, section 4.2.4), as data.
+//! The FMI 2.0 state machines of Co-Simulation (FMI 2.0.4, section 4.2.4) and Model
+//! Exchange (section 3.2.3), as data.
 //!
-//! [`LEGAL`] is the one table of which function may be called in which state; the C ABI
-//! checks every call against it, and tests can walk all of it.
+//! [`LEGAL`] is the one table of which function may be called in which state, with a
+//! column for each interface: the two share the states Instantiated,
+//! InitializationMode, Terminated, Error and Fatal, where the same function may be legal
+//! for one and not the other (fmi2GetContinuousStates in InitializationMode, fmi2DoStep
+//! nowhere in Model Exchange). The C ABI checks every call against it, and tests can
+//! walk all of it.
 
-/// States of a co-simulation slave.
+/// The interface an instance was created for (`fmuType` of fmi2Instantiate).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Interface {
+    /// fmi2ModelExchange: the host integrates the continuous states.
+    ModelExchange,
+    /// fmi2CoSimulation: the FMU steps itself.
+    CoSimulation,
+}
+
+/// States of an instance (Co-Simulation and Model Exchange).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[repr(u8)]
 pub enum State {
@@ -25,11 +39,15 @@ pub enum State {
     Error = 8,
     /// A call returned fmi2Fatal (an internal failure; only freeing is allowed).
     Fatal = 9,
+    /// Model Exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode.
+    EventMode = 10,
+    /// Model Exchange: after fmi2EnterContinuousTimeMode, while the host integrates.
+    ContinuousTimeMode = 11,
 }
 
 impl State {
     /// Every state, in table column order.
-    pub const ALL: [State; 9] = [
+    pub const ALL: [State; 11] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
@@ -39,7 +57,25 @@ impl State {
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
+
+    /// The states an instance of `interface` can be in.
+    pub fn of(interface: Interface) -> &'static [State] {
+        match interface {
+            Interface::CoSimulation => &State::ALL[..9],
+            Interface::ModelExchange => &[
+                State::Instantiated,
+                State::InitializationMode,
+                State::EventMode,
+                State::ContinuousTimeMode,
+                State::Terminated,
+                State::Error,
+                State::Fatal,
+            ],
+        }
+    }
 
     /// From the byte of a serialized state.
     pub fn from_u8(b: u8) -> Option<State> {
@@ -87,6 +123,16 @@ pub enum Function {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
 }
 
 use State::*;
@@ -101,7 +147,7 @@ const fn set(states: &[State]) -> u16 {
     bits
 }
 
-/// Every state but Fatal.
+/// Every Co-Simulation state but Fatal.
 const NOT_FATAL: &[State] = &[
     Instantiated,
     InitializationMode,
@@ -139,103 +185,245 @@ const STATUS: &[State] = &[
     StepCanceled,
     Terminated,
 ];
+/// Where Co-Simulation sets variables.
+const CS_SETTABLE: &[State] = &[Instantiated, InitializationMode, StepComplete];
 
-/// The legality table: function, then the states in which it may be called.
-/// Deviation from the standard's table: fmi2FreeInstance is also accepted in Fatal, so
-/// that a host can always release the memory.
-pub const LEGAL: [(Function, u16); 31] = [
-    (Function::SetDebugLogging, set(NOT_FATAL)),
+/// Model Exchange: every state but Fatal.
+const ME_NOT_FATAL: &[State] = &[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+/// Model Exchange: where values, states and derivatives can be read.
+const ME_READABLE: &[State] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+/// Model Exchange: where the integrator's modes are (events and continuous time).
+const ME_RUNNING: &[State] = &[EventMode, ContinuousTimeMode];
+
+/// The states in which a function may be called, for each interface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Legal {
+    /// Co-Simulation states (a bit per [`State`]).
+    pub co_simulation: u16,
+    /// Model Exchange states.
+    pub model_exchange: u16,
+}
+
+const fn cs(states: &[State]) -> Legal {
+    Legal {
+        co_simulation: set(states),
+        model_exchange: 0,
+    }
+}
+
+const fn me(states: &[State]) -> Legal {
+    Legal {
+        co_simulation: 0,
+        model_exchange: set(states),
+    }
+}
+
+const fn both(co_simulation: &[State], model_exchange: &[State]) -> Legal {
+    Legal {
+        co_simulation: set(co_simulation),
+        model_exchange: set(model_exchange),
+    }
+}
+
+/// The legality table: function, then the states in which it may be called in
+/// Co-Simulation (FMI 2.0.4 section 4.2.4) and in Model Exchange (section 3.2.3).
+/// Deviations from the standard's tables, the same for both: fmi2FreeInstance is also
+/// accepted in Fatal, so that a host can always release the memory; fmi2GetFMUstate is
+/// refused in Error (a state saved there could not be restored to anything useful).
+pub const LEGAL: [(Function, Legal); 41] = [
+    (Function::SetDebugLogging, both(NOT_FATAL, ME_NOT_FATAL)),
     (
         Function::FreeInstance,
-        set(&[
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-            Fatal,
-        ]),
+        both(
+            &[
+                Instantiated,
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                StepCanceled,
+                Terminated,
+                Error,
+                Fatal,
+            ],
+            &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+                Fatal,
+            ],
+        ),
     ),
-    (Function::SetupExperiment, set(&[Instantiated])),
-    (Function::EnterInitializationMode, set(&[Instantiated])),
-    (Function::ExitInitializationMode, set(&[InitializationMode])),
+    (
+        Function::SetupExperiment,
+        both(&[Instantiated], &[Instantiated]),
+    ),
+    (
+        Function::EnterInitializationMode,
+        both(&[Instantiated], &[Instantiated]),
+    ),
+    (
+        Function::ExitInitializationMode,
+        both(&[InitializationMode], &[InitializationMode]),
+    ),
     (
         Function::Terminate,
-        set(&[StepComplete, StepFailed, StepCanceled]),
+        both(&[StepComplete, StepFailed, StepCanceled], ME_RUNNING),
     ),
-    (Function::Reset, set(STATE_OBJECT)),
-    (Function::GetReal, set(READABLE)),
-    (Function::GetInteger, set(READABLE)),
-    (Function::GetBoolean, set(READABLE)),
-    (Function::GetString, set(READABLE)),
+    (Function::Reset, both(STATE_OBJECT, ME_NOT_FATAL)),
+    (Function::GetReal, both(READABLE, ME_READABLE)),
+    (Function::GetInteger, both(READABLE, ME_READABLE)),
+    (Function::GetBoolean, both(READABLE, ME_READABLE)),
+    (Function::GetString, both(READABLE, ME_READABLE)),
+    // Model Exchange: in ContinuousTimeMode only continuous inputs (the model checks
+    // which variables may be set in which state)
     (
         Function::SetReal,
-        set(&[Instantiated, InitializationMode, StepComplete]),
+        both(
+            CS_SETTABLE,
+            &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+            ],
+        ),
     ),
     (
         Function::SetInteger,
-        set(&[Instantiated, InitializationMode, StepComplete]),
+        both(CS_SETTABLE, &[Instantiated, InitializationMode, EventMode]),
     ),
     (
         Function::SetBoolean,
-        set(&[Instantiated, InitializationMode, StepComplete]),
+        both(CS_SETTABLE, &[Instantiated, InitializationMode, EventMode]),
     ),
     (
         Function::SetString,
-        set(&[Instantiated, InitializationMode, StepComplete]),
+        both(CS_SETTABLE, &[Instantiated, InitializationMode, EventMode]),
     ),
     (
         Function::GetFMUstate,
-        set(&[
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-        ]),
+        both(
+            &[
+                Instantiated,
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                StepCanceled,
+                Terminated,
+            ],
+            &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+        ),
     ),
-    (Function::SetFMUstate, set(STATE_OBJECT)),
-    (Function::FreeFMUstate, set(STATE_OBJECT)),
-    (Function::SerializedFMUstateSize, set(STATE_OBJECT)),
-    (Function::SerializeFMUstate, set(STATE_OBJECT)),
-    (Function::DeSerializeFMUstate, set(STATE_OBJECT)),
+    (Function::SetFMUstate, both(STATE_OBJECT, ME_NOT_FATAL)),
+    (Function::FreeFMUstate, both(STATE_OBJECT, ME_NOT_FATAL)),
+    (
+        Function::SerializedFMUstateSize,
+        both(STATE_OBJECT, ME_NOT_FATAL),
+    ),
+    (
+        Function::SerializeFMUstate,
+        both(STATE_OBJECT, ME_NOT_FATAL),
+    ),
+    (
+        Function::DeSerializeFMUstate,
+        both(STATE_OBJECT, ME_NOT_FATAL),
+    ),
     (
         Function::GetDirectionalDerivative,
-        set(&[
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-        ]),
+        both(
+            &[
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                StepCanceled,
+                Terminated,
+            ],
+            &[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+        ),
     ),
-    (
-        Function::SetRealInputDerivatives,
-        set(&[Instantiated, InitializationMode, StepComplete]),
-    ),
+    (Function::SetRealInputDerivatives, cs(CS_SETTABLE)),
     (
         Function::GetRealOutputDerivatives,
-        set(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]),
+        cs(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]),
     ),
-    (Function::DoStep, set(&[StepComplete])),
-    (Function::CancelStep, set(&[StepInProgress])),
-    (Function::GetStatus, set(STATUS)),
-    (Function::GetRealStatus, set(STATUS)),
-    (Function::GetIntegerStatus, set(STATUS)),
-    (Function::GetBooleanStatus, set(STATUS)),
-    (Function::GetStringStatus, set(STATUS)),
+    (Function::DoStep, cs(&[StepComplete])),
+    (Function::CancelStep, cs(&[StepInProgress])),
+    (Function::GetStatus, cs(STATUS)),
+    (Function::GetRealStatus, cs(STATUS)),
+    (Function::GetIntegerStatus, cs(STATUS)),
+    (Function::GetBooleanStatus, cs(STATUS)),
+    (Function::GetStringStatus, cs(STATUS)),
+    (Function::EnterEventMode, me(ME_RUNNING)),
+    (Function::NewDiscreteStates, me(&[EventMode])),
+    (Function::EnterContinuousTimeMode, me(&[EventMode])),
+    (Function::CompletedIntegratorStep, me(&[ContinuousTimeMode])),
+    (Function::SetTime, me(ME_RUNNING)),
+    (Function::SetContinuousStates, me(&[ContinuousTimeMode])),
+    (Function::GetEventIndicators, me(ME_READABLE)),
+    (Function::GetContinuousStates, me(ME_READABLE)),
+    // as the standard's table: not in InitializationMode (the inputs and parameters set
+    // there are not yet consistent)
+    (
+        Function::GetDerivatives,
+        me(&[EventMode, ContinuousTimeMode, Terminated, Error]),
+    ),
+    // as the standard's table: before InitializationMode (for the solver's set-up) and
+    // after it, not during it (where the vehicle parameters they depend on may change)
+    (
+        Function::GetNominalsOfContinuousStates,
+        me(&[
+            Instantiated,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ]),
+    ),
 ];
 
 impl Function {
-    /// Whether the function may be called in `state`.
-    pub fn allowed_in(self, state: State) -> bool {
+    /// Whether the function may be called in `state` by an instance of `interface`.
+    pub fn allowed_in(self, interface: Interface, state: State) -> bool {
         // LEGAL lists the functions in declaration order (checked by a test)
-        let (f, bits) = LEGAL[self as usize];
+        let (f, legal) = LEGAL[self as usize];
         debug_assert_eq!(f, self);
+        let bits = match interface {
+            Interface::CoSimulation => legal.co_simulation,
+            Interface::ModelExchange => legal.model_exchange,
+        };
         bits & state.bit() != 0
+    }
+
+    /// Whether the function belongs to `interface` at all (is legal in some state).
+    pub fn belongs_to(self, interface: Interface) -> bool {
+        State::ALL.iter().any(|s| self.allowed_in(interface, *s))
     }
 
     /// The C name.
@@ -244,7 +432,7 @@ impl Function {
     }
 
     /// Every function, in table order.
-    pub fn all() -> [Function; 31] {
+    pub fn all() -> [Function; 41] {
         LEGAL.map(|(f, _)| f)
     }
 }
@@ -260,11 +448,42 @@ mod tests {
             assert!(!all[i + 1..].contains(f));
             assert_eq!(*f as usize, i, "LEGAL follows the declaration order");
         }
-        assert!(Function::DoStep.allowed_in(StepComplete));
-        assert!(!Function::DoStep.allowed_in(InitializationMode));
-        assert!(Function::FreeInstance.allowed_in(Fatal));
-        assert!(!Function::GetReal.allowed_in(Fatal));
+        let (cs, me) = (Interface::CoSimulation, Interface::ModelExchange);
+        assert!(Function::DoStep.allowed_in(cs, StepComplete));
+        assert!(!Function::DoStep.allowed_in(cs, InitializationMode));
+        assert!(Function::FreeInstance.allowed_in(cs, Fatal));
+        assert!(Function::FreeInstance.allowed_in(me, Fatal));
+        assert!(!Function::GetReal.allowed_in(cs, Fatal));
         assert_eq!(State::from_u8(3), Some(StepComplete));
+        assert_eq!(State::from_u8(11), Some(ContinuousTimeMode));
         assert_eq!(State::from_u8(0), None);
+        // the shared states answer per interface
+        assert!(Function::GetContinuousStates.allowed_in(me, InitializationMode));
+        assert!(!Function::GetDerivatives.allowed_in(me, InitializationMode));
+        assert!(!Function::GetContinuousStates.allowed_in(cs, InitializationMode));
+        assert!(Function::SetRealInputDerivatives.allowed_in(cs, Instantiated));
+        assert!(!Function::SetRealInputDerivatives.allowed_in(me, Instantiated));
+        assert!(!Function::DoStep.belongs_to(me) && !Function::SetTime.belongs_to(cs));
+        // each interface stays within its own states
+        for (f, _) in LEGAL {
+            for interface in [cs, me] {
+                for s in State::ALL {
+                    if f.allowed_in(interface, s) {
+                        assert!(
+                            State::of(interface).contains(&s),
+                            "{f:?} {interface:?} {s:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert_eq!(
+            Function::all().iter().filter(|f| f.belongs_to(cs)).count(),
+            31
+        );
+        assert_eq!(
+            Function::all().iter().filter(|f| f.belongs_to(me)).count(),
+            32
+        );
     }
 }

@@ -4,16 +4,17 @@
 //! (`fmi2/frame.rs`). Real variables are fmi2Real; `track.source` (an
 //! Enumeration) and `track.seed` are both fmi2Integer.
 
-use crate::coach::{Coach, Frame};
+use crate::coach::{Coach, EventUpdate, Frame};
 use crate::fmi::FmiError;
 use crate::fmi::model::{Model as Shared, Names, TypeNames};
-use crate::fmi::variables::VarType;
-use crate::fmi2::frame::{STATE_MAGIC, decode_state, lifecycle_of};
-use crate::fmi2::machine::State;
+use crate::fmi::variables::{VarType, table};
+use crate::fmi2::frame::{STATE_MAGIC, decode_state, lifecycle_of, same_interface};
+use crate::fmi2::machine::{Interface, State};
 
 /// How FMI 2.0 messages name functions and types.
 pub(crate) const NAMES: Names = Names {
     exit_initialization: "fmi2ExitInitializationMode",
+    set_states: "fmi2SetContinuousStates",
     variables: "Real variables",
     types: [
         TypeNames {
@@ -46,9 +47,26 @@ fn before_init(state: State) -> bool {
 }
 
 impl Model {
-    /// The model with every variable at its start value.
+    /// The model with every variable at its start value (Co-Simulation).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The model of an instance of `interface`, every variable at its start value.
+    pub fn of(interface: Interface) -> Self {
+        match interface {
+            Interface::CoSimulation => Self::new(),
+            Interface::ModelExchange => Self(Shared::continuous_with_table(table())),
+        }
+    }
+
+    /// The interface this model serves.
+    pub fn interface(&self) -> Interface {
+        if self.0.is_continuous() {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        }
     }
 
     /// The coach.
@@ -56,8 +74,12 @@ impl Model {
         self.0.coach()
     }
 
-    /// fmi2SetReal in `state`: every value is checked before any is stored.
+    /// fmi2SetReal in `state`: every value is checked before any is stored; in
+    /// continuous-time mode only inputs.
     pub fn set_real(&mut self, state: State, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        if state == State::ContinuousTimeMode {
+            self.0.check_only_inputs(&NAMES, vrs)?;
+        }
         self.0.set_reals(&NAMES, before_init(state), vrs, values)
     }
 
@@ -129,7 +151,8 @@ impl Model {
     }
 
     /// fmi2GetDirectionalDerivative: exact partial derivatives of outputs with respect
-    /// to inputs (the only pairs FMI 2.0 co-simulation defines).
+    /// to inputs (the only pairs FMI 2.0 co-simulation defines); in Model Exchange also
+    /// of the state derivatives, and with respect to the continuous states.
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -153,8 +176,44 @@ impl Model {
     /// returns the state machine's state they were saved in. Nothing changes when they
     /// are refused.
     pub fn restore(&mut self, bytes: &[u8]) -> Result<State, FmiError> {
-        let (saved, machine) = decode_state(bytes)?;
+        let (saved, machine, interface) = decode_state(bytes)?;
+        same_interface(interface, self.interface())?;
         self.0.restore(&saved, lifecycle_of(machine));
         Ok(machine)
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        self.0.continuous_states(out)
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmiError> {
+        self.0.set_continuous_states(x)
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        self.0.derivatives(out)
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn nominals(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        self.0.nominals(out)
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t_s: f64) -> Result<(), FmiError> {
+        self.0.set_time(t_s)
+    }
+
+    /// fmi2NewDiscreteStates.
+    pub fn event_update(&mut self) -> Result<EventUpdate, FmiError> {
+        self.0.event_update()
+    }
+
+    /// fmi2CompletedIntegratorStep: whether an event is needed now.
+    pub fn completed_integrator_step(&mut self) -> Result<bool, FmiError> {
+        self.0.completed_integrator_step()
     }
 }

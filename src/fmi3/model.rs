@@ -19,6 +19,7 @@ use crate::fmi3::machine::State;
 /// How FMI 3.0 messages name functions and types.
 pub const NAMES: Names = Names {
     exit_initialization: "fmi3ExitInitializationMode",
+    set_states: "fmi3SetContinuousStates",
     variables: "variables",
     types: [
         TypeNames {

@@ -9,7 +9,7 @@
 
 use railride::coach::{Input, Observable, Parameter};
 use railride::fmi::variables::{Binding, guid, table};
-use railride::fmi2::machine::{Function, State};
+use railride::fmi2::machine::{Function, Interface, State};
 use railride::model::parts::Axle;
 use railride::sim::Output;
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
@@ -116,7 +116,32 @@ api! {
     get_integer_status: b"fmi2GetIntegerStatus": fn(C, c_int, *mut c_int) -> c_int;
     get_boolean_status: b"fmi2GetBooleanStatus": fn(C, c_int, *mut c_int) -> c_int;
     get_string_status: b"fmi2GetStringStatus": fn(C, c_int, *mut *const c_char) -> c_int;
+    enter_event_mode: b"fmi2EnterEventMode": fn(C) -> c_int;
+    new_discrete_states: b"fmi2NewDiscreteStates": fn(C, *mut EventInfo) -> c_int;
+    enter_continuous_time_mode: b"fmi2EnterContinuousTimeMode": fn(C) -> c_int;
+    completed_integrator_step: b"fmi2CompletedIntegratorStep": fn(C, c_int, *mut c_int, *mut c_int) -> c_int;
+    set_time: b"fmi2SetTime": fn(C, f64) -> c_int;
+    set_continuous_states: b"fmi2SetContinuousStates": fn(C, *const f64, usize) -> c_int;
+    get_event_indicators: b"fmi2GetEventIndicators": fn(C, *mut f64, usize) -> c_int;
+    get_continuous_states: b"fmi2GetContinuousStates": fn(C, *mut f64, usize) -> c_int;
+    get_derivatives: b"fmi2GetDerivatives": fn(C, *mut f64, usize) -> c_int;
+    get_nominals: b"fmi2GetNominalsOfContinuousStates": fn(C, *mut f64, usize) -> c_int;
 }
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: c_int,
+    pub terminate_simulation: c_int,
+    pub nominals_changed: c_int,
+    pub values_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
+}
+
+/// The number of continuous states.
+pub const NX: usize = railride::coach::N_CONTINUOUS_STATES;
 
 pub const ERROR: c_int = 3;
 
@@ -134,7 +159,18 @@ pub struct Instance<'a> {
 }
 
 impl<'a> Instance<'a> {
+    /// A Co-Simulation instance.
     pub fn new(api: &'a Api) -> Self {
+        Self::of(api, Interface::CoSimulation)
+    }
+
+    /// A Model Exchange instance.
+    pub fn new_me(api: &'a Api) -> Self {
+        Self::of(api, Interface::ModelExchange)
+    }
+
+    /// An instance of `interface`.
+    pub fn of(api: &'a Api, interface: Interface) -> Self {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         // SAFETY: see the module comment on the logger.
         let logger: Logger = unsafe { std::mem::transmute::<SixArgs, Logger>(record) };
@@ -151,7 +187,10 @@ impl<'a> Instance<'a> {
         let c = unsafe {
             (api.instantiate)(
                 c"t".as_ptr(),
-                1,
+                match interface {
+                    Interface::ModelExchange => 0,
+                    Interface::CoSimulation => 1,
+                },
                 g.as_ptr(),
                 c"".as_ptr(),
                 &*callbacks,
@@ -169,8 +208,18 @@ impl<'a> Instance<'a> {
         }
     }
 
-    /// A new instance driven into `state`.
+    /// A new Co-Simulation instance driven into `state`.
     pub fn in_state(api: &'a Api, state: State) -> Self {
+        Self::in_state_of(api, Interface::CoSimulation, state)
+    }
+
+    /// A new instance of `interface` driven into `state` (Model Exchange: through the
+    /// event iteration after initialization into continuous-time mode; terminated from
+    /// event mode).
+    pub fn in_state_of(api: &'a Api, interface: Interface, state: State) -> Self {
+        if interface == Interface::ModelExchange {
+            return Self::in_me_state(api, state);
+        }
         let i = Self::new(api);
         // SAFETY: the FMI calling sequence on a live instance.
         unsafe {
@@ -182,6 +231,33 @@ impl<'a> Instance<'a> {
                 State::StepComplete | State::Terminated | State::Error
             ) {
                 assert_eq!((api.exit)(i.c), 0);
+            }
+            if state == State::Terminated {
+                assert_eq!((api.terminate)(i.c), 0);
+            }
+            if state == State::Error {
+                let out = vr(Binding::Output(Observable::Sim(Output::Coordinate(0))));
+                assert_eq!((api.set_real)(i.c, &out, 1, &1.0), ERROR);
+            }
+        }
+        i.log.lock().unwrap().clear();
+        i
+    }
+
+    fn in_me_state(api: &'a Api, state: State) -> Self {
+        let i = Self::new_me(api);
+        // SAFETY: the FMI calling sequence on a live instance.
+        unsafe {
+            if state != State::Instantiated {
+                assert_eq!((api.enter)(i.c), 0);
+            }
+            if !matches!(state, State::Instantiated | State::InitializationMode) {
+                assert_eq!((api.exit)(i.c), 0);
+                let mut info = EventInfo::default();
+                assert_eq!((api.new_discrete_states)(i.c, &mut info), 0);
+            }
+            if matches!(state, State::ContinuousTimeMode | State::Error) {
+                assert_eq!((api.enter_continuous_time_mode)(i.c), 0);
             }
             if state == State::Terminated {
                 assert_eq!((api.terminate)(i.c), 0);
@@ -317,6 +393,27 @@ pub fn call(i: &mut Instance, f: Function, state: C) -> c_int {
             Function::GetIntegerStatus => (a.get_integer_status)(c, 0, &mut n),
             Function::GetBooleanStatus => (a.get_boolean_status)(c, 3, &mut n),
             Function::GetStringStatus => (a.get_string_status)(c, 1, &mut s),
+            Function::EnterEventMode => (a.enter_event_mode)(c),
+            Function::NewDiscreteStates => {
+                let mut info = EventInfo::default();
+                (a.new_discrete_states)(c, &mut info)
+            }
+            Function::EnterContinuousTimeMode => (a.enter_continuous_time_mode)(c),
+            Function::CompletedIntegratorStep => {
+                let (mut enter, mut terminate) = (0, 0);
+                (a.completed_integrator_step)(c, 1, &mut enter, &mut terminate)
+            }
+            Function::SetTime => (a.set_time)(c, 0.0),
+            // the default coach at rest at the start: every state is zero
+            Function::SetContinuousStates => (a.set_continuous_states)(c, [0.0; NX].as_ptr(), NX),
+            Function::GetEventIndicators => (a.get_event_indicators)(c, std::ptr::null_mut(), 0),
+            Function::GetContinuousStates => {
+                (a.get_continuous_states)(c, [0.0; NX].as_mut_ptr(), NX)
+            }
+            Function::GetDerivatives => (a.get_derivatives)(c, [0.0; NX].as_mut_ptr(), NX),
+            Function::GetNominalsOfContinuousStates => {
+                (a.get_nominals)(c, [0.0; NX].as_mut_ptr(), NX)
+            }
         }
     }
 }

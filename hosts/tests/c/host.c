@@ -207,8 +207,8 @@ int main(int argc, char **argv) {
     k = errors_logged;
     CHECK(api.Instantiate("x", fmi2CoSimulation, "{wrong}", "", &callbacks, 0, 0) == NULL,
           "a wrong GUID is accepted");
-    CHECK(api.Instantiate("x", fmi2ModelExchange, guid, "", &callbacks, 0, 0) == NULL,
-          "Model Exchange is accepted");
+    CHECK(api.Instantiate("x", (fmi2Type)2, guid, "", &callbacks, 0, 0) == NULL,
+          "an unknown fmuType is accepted");
     CHECK(errors_logged == k + 2, "no log line for a rejected instantiation");
 
     /* two instances side by side; b sees twice the irregularity of a */

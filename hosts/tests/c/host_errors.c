@@ -174,7 +174,7 @@ int main(int argc, char **argv) {
     CHECK(api.Instantiate(NULL, fmi2CoSimulation, guid, "", &callbacks, 0, 0) == NULL, "NULL name");
     CHECK(api.Instantiate("x", fmi2CoSimulation, NULL, "", &callbacks, 0, 0) == NULL, "NULL GUID");
     CHECK(api.Instantiate("x", fmi2CoSimulation, "{bad}", "", &callbacks, 0, 0) == NULL, "GUID");
-    CHECK(api.Instantiate("x", fmi2ModelExchange, guid, "", &callbacks, 0, 0) == NULL, "ME");
+    CHECK(api.Instantiate("x", (fmi2Type)7, guid, "", &callbacks, 0, 0) == NULL, "fmuType");
     CHECK(errors_logged == k + 4, "failed instantiations without log lines");
     CHECK(api.Instantiate("x", fmi2CoSimulation, guid, "", NULL, 0, 0) == NULL, "NULL callbacks");
     CHECK(api.Instantiate("x", fmi2CoSimulation, guid, "", &no_logger, 0, 0) == NULL, "no logger");

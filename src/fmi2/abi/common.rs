@@ -49,8 +49,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     }
 }
 
-/// Creates a co-simulation instance; NULL (with a log line when possible) when the GUID
-/// or the FMU type do not match or an argument is missing.
+/// Creates a Model Exchange (`fmuType` 0) or Co-Simulation (1) instance; NULL (with a
+/// log line when possible) when the GUID or the FMU type do not match or an argument is
+/// missing.
 ///
 /// # Safety
 /// Every pointer must be NULL or valid as the FMI 2.0 standard describes.
@@ -90,12 +91,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(name) = name else {
             return fail("fmi2Instantiate: instanceName is NULL");
         };
-        if fmu_type != CO_SIMULATION {
-            return fail(&format!(
-                "fmi2Instantiate: fmuType {fmu_type} is not supported: railride is a \
-                 co-simulation FMU (fmi2CoSimulation = 1)"
-            ));
-        }
+        let interface = match fmu_type {
+            MODEL_EXCHANGE => Interface::ModelExchange,
+            CO_SIMULATION => Interface::CoSimulation,
+            other => {
+                return fail(&format!(
+                    "fmi2Instantiate: fmuType {other} is not supported: railride offers \
+                     fmi2ModelExchange = 0 and fmi2CoSimulation = 1"
+                ));
+            }
+        };
         let expected = guid();
         let given = if fmu_guid.is_null() {
             None
@@ -123,8 +128,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             env,
             category_names: LOG_CATEGORIES.iter().map(|(n, _)| c_string(n)).collect(),
             categories,
+            interface,
             machine: State::Instantiated,
-            model: Model::new(),
+            model: Model::of(interface),
         }))
     })
     .unwrap_or(std::ptr::null_mut())
@@ -141,7 +147,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         return;
     };
     comp.log(OK, LOG_CALLS, "fmi2FreeInstance");
-    if !Function::FreeInstance.allowed_in(comp.machine) {
+    if !Function::FreeInstance.allowed_in(comp.interface, comp.machine) {
         let msg = format!(
             "fmi2FreeInstance is not allowed in state {:?}",
             comp.machine
@@ -203,7 +209,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
     }
 }
 
-/// Checks the parameters as a whole and starts at rest under the current inputs.
+/// Checks the parameters as a whole and starts at rest under the current inputs; a
+/// Model Exchange instance is then in event mode.
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
@@ -213,7 +220,10 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
     unsafe {
         with_component(c, Function::ExitInitializationMode, |comp| {
             comp.model.exit_initialization()?;
-            comp.machine = State::StepComplete;
+            comp.machine = match comp.interface {
+                Interface::CoSimulation => State::StepComplete,
+                Interface::ModelExchange => State::EventMode,
+            };
             Ok(OK)
         })
     }
@@ -243,7 +253,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::Reset, |comp| {
-            comp.model = Model::new();
+            comp.model = Model::of(comp.interface);
             comp.machine = State::Instantiated;
             Ok(OK)
         })

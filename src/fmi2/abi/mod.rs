@@ -1,6 +1,7 @@
-//! The C ABI: the 34 FMI 2.0 co-simulation functions, each written out in full so that
-//! cbindgen sees it, each body going through `with_component` (or `guarded` for the
-//! three functions without an instance). This is the only module with `unsafe`.
+//! The C ABI: the 44 FMI 2.0 functions (common, Co-Simulation and Model Exchange), each
+//! written out in full so that cbindgen sees it, each body going through
+//! `with_component` (or `guarded` for the three functions without an instance). This is
+//! the only module with `unsafe`.
 //!
 //! Handles (instances and saved FMU states) are created by `into_handle` and destroyed
 //! by `from_handle` (in `crate::c_abi`, shared with the FMI 3.0 ABI, as are the panic
@@ -18,8 +19,8 @@ use crate::c_abi::{
 
 use crate::fmi::FmiError;
 use crate::fmi::variables::{LOG_CATEGORIES, guid};
-use crate::fmi2::frame::decode_state;
-use crate::fmi2::machine::{Function, State};
+use crate::fmi2::frame::{decode_state, same_interface};
+use crate::fmi2::machine::{Function, Interface, State};
 use crate::fmi2::model::Model;
 
 /// `fmi2Component`: an instance handle.
@@ -61,6 +62,23 @@ pub type fmi2CallbackLogger = Option<
     ),
 >;
 
+/// `fmi2EventInfo`: what fmi2NewDiscreteStates reports.
+#[repr(C)]
+pub struct fmi2EventInfo {
+    /// Another fmi2NewDiscreteStates is needed (never: one call settles everything).
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    /// The FMU wants the simulation to end (never).
+    pub terminateSimulation: fmi2Boolean,
+    /// The nominals changed (never: they depend on fixed parameters only).
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    /// The states changed (a comfort block closed and its integrals restarted at zero).
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    /// `nextEventTime` is defined (always: the end of the current 5 s block).
+    pub nextEventTimeDefined: fmi2Boolean,
+    /// The next time event \[s\].
+    pub nextEventTime: fmi2Real,
+}
+
 /// `fmi2CallbackFunctions`.
 #[repr(C)]
 pub struct fmi2CallbackFunctions {
@@ -80,6 +98,7 @@ const OK: fmi2Status = 0;
 const DISCARD: fmi2Status = 2;
 const ERROR: fmi2Status = crate::c_abi::ERROR;
 const FATAL: fmi2Status = crate::c_abi::FATAL;
+const MODEL_EXCHANGE: fmi2Type = 0;
 const CO_SIMULATION: fmi2Type = 1;
 const LOG_ERROR: usize = 0;
 const LOG_CALLS: usize = 2;
@@ -95,6 +114,7 @@ struct Component {
     env: fmi2ComponentEnvironment,
     category_names: Vec<CString>,
     categories: [bool; LOG_CATEGORIES.len()],
+    interface: Interface,
     machine: State,
     model: Model,
 }
@@ -171,7 +191,7 @@ impl Guarded for Component {
     }
 
     fn refusal(&self, f: Function) -> Option<String> {
-        (!f.allowed_in(self.machine))
+        (!f.allowed_in(self.interface, self.machine))
             .then(|| format!("{} is not allowed in state {:?}", f.c_name(), self.machine))
     }
 
@@ -214,7 +234,9 @@ fn only_reals(vrs: &[fmi2ValueReference], kind: &str) -> Result<fmi2Status, FmiE
     }
 }
 
-// The exported functions: the common ones and the co-simulation ones.
+// The exported functions: the common ones, the co-simulation ones and the model
+// exchange ones.
 mod common;
 mod cosim;
+mod model_exchange;
 mod state;

@@ -126,10 +126,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_component(c, Function::DeSerializeFMUstate, |_| {
+        with_component(c, Function::DeSerializeFMUstate, |comp| {
             let src = slice(serialized_state, size, "serializedState")?;
             let bytes: Vec<u8> = src.iter().map(|b| *b as u8).collect();
-            decode_state(&bytes)?;
+            let (_, _, interface) = decode_state(&bytes)?;
+            same_interface(interface, comp.interface)?;
             store_state(
                 out(fmu_state, "FMUstate")?,
                 STATE_MAGIC,
