@@ -10,6 +10,13 @@
 //! value read (all variables, output derivatives, directional derivatives, the time) is
 //! compared bit for bit.
 //!
+//! Half the sequences run a Model Exchange instance (`fmuType` 0): the same calls where
+//! they are legal there, and the Model Exchange ones: the event iteration, fmi2SetTime
+//! forward and back (behind the last completed step or event it is refused),
+//! fmi2SetContinuousStates with good vectors, NaN, infinities, a wrong `nx` or NULL,
+//! the derivatives, states, nominals and event indicators, and completed integrator
+//! steps, whose flags are compared like every other value read.
+//!
 //! Plain `cargo test` (the fast tier): 2,000 sequences on two threads. scripts/test.sh:
 //! the 100,000 of the README's "Reliability" table (`RAILRIDE_FUZZ_CASES=100000`). Long
 //! run: `RAILRIDE_FUZZ_CASES=500000 cargo test --release --test abi_fuzz -- --nocapture`.
@@ -79,6 +86,22 @@ enum Op {
     Logging(u8),
     NullArray(u8),
     NullInstance(u8),
+    // Model Exchange
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    /// fmi2CompletedIntegratorStep; its two flags are read.
+    Completed,
+    /// fmi2SetTime at the pick's offset from the run's time (some behind the last
+    /// commit, some not finite).
+    SetTime(u8),
+    /// fmi2SetContinuousStates: (kind, size); kind 0..4 good vectors, 4 NaN, 5 an
+    /// infinity, 6 a wrong `nx`, 7 NULL.
+    SetStates(u8, u8),
+    /// fmi2GetContinuousStates (0), fmi2GetDerivatives (1),
+    /// fmi2GetNominalsOfContinuousStates (2), fmi2GetEventIndicators with ni 0 (3) or 1
+    /// (4), fmi2GetDerivatives with a wrong nx (5).
+    GetVector(u8),
 }
 
 fn ops() -> impl Strategy<Value = Op> {
@@ -107,7 +130,52 @@ fn ops() -> impl Strategy<Value = Op> {
         1 => (0u8..6).prop_map(Op::Logging),
         1 => (0u8..3).prop_map(Op::NullArray),
         1 => (0u8..6).prop_map(Op::NullInstance),
+        3 => Just(Op::EnterEventMode),
+        3 => Just(Op::NewDiscreteStates),
+        3 => Just(Op::EnterContinuousTimeMode),
+        5 => Just(Op::Completed),
+        5 => (0u8..10).prop_map(Op::SetTime),
+        6 => (0u8..8, any::<u8>()).prop_map(|(k, size)| Op::SetStates(k, size)),
+        3 => (0u8..6).prop_map(Op::GetVector),
     ]
+}
+
+/// fmi2SetTime offsets from the run's time [s]: forward (one step, past a block end),
+/// the same time, back (refused behind the last commit), not finite.
+const DT: [f64; 10] = [
+    1e-3,
+    1e-3,
+    2.5e-3,
+    0.0,
+    5.0,
+    -1e-3,
+    -0.5,
+    f64::NAN,
+    f64::INFINITY,
+    1e-3,
+];
+
+/// The number of continuous states.
+const NX: usize = railride::coach::N_CONTINUOUS_STATES;
+
+/// The state vector of an fmi2SetContinuousStates op (kind < 4): small departures from
+/// rest (the default coach's states at rest are zero) in units of the nominals, and
+/// the distance a little ahead of the run's (never back: the rail behind the last commit
+/// is gone, and a host's distance never goes back either).
+fn states(t: &Tables, run: &Run, kind: u8, size: u8) -> Vec<f64> {
+    let scale = [1e-3, -2e-3, 5e-4, 0.0][kind as usize % 4];
+    let mut x: Vec<f64> = t
+        .nominals
+        .iter()
+        .enumerate()
+        .map(|(i, n)| n * scale * (1.0 + ((i + size as usize) % 7) as f64 / 7.0))
+        .collect();
+    x[NX - 4] = run.distance + 0.01 * (size % 5) as f64;
+    // the block integrals stay non-negative, as a host's would
+    for q in &mut x[NX - 3..] {
+        *q = q.abs();
+    }
+    x
 }
 
 /// Step sizes: mostly the default (each new size costs a matrix exponential), and bad.
@@ -173,20 +241,28 @@ fn raw_value(var: Option<&Variable>, pick: u8, start: f64) -> f64 {
 /// rejected call, with the accepted calls that brought it there.
 #[derive(Debug, Clone)]
 struct Run {
+    interface: Interface,
     machine: State,
     t: f64,
     start: f64,
     stop: Option<f64>,
+    /// Model Exchange: the time of the last completed integrator step or event, which
+    /// fmi2SetTime may not go behind, and the distance state last set.
+    committed: f64,
+    distance: f64,
     history: Vec<Op>,
 }
 
 impl Run {
-    fn fresh() -> Self {
+    fn fresh(interface: Interface) -> Self {
         Run {
+            interface,
             machine: State::Instantiated,
             t: 0.0,
             start: 0.0,
             stop: None,
+            committed: 0.0,
+            distance: 0.0,
             history: Vec::new(),
         }
     }
@@ -199,6 +275,7 @@ struct Tables {
     all: Vec<u32>,
     outputs: Vec<u32>,
     inputs: Vec<u32>,
+    nominals: Vec<f64>,
 }
 
 impl Tables {
@@ -223,11 +300,18 @@ impl Tables {
                 .collect(),
             settable: vars
                 .iter()
-                .filter(|v| v.causality != Causality::Output)
+                .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
                 .map(|v| v.vr)
                 .collect(),
             outputs: of(Causality::Output),
             inputs: of(Causality::Input),
+            nominals: {
+                let mut n = vec![0.0; NX];
+                railride::coach::Coach::new_continuous()
+                    .nominals(&mut n)
+                    .unwrap();
+                n
+            },
             all,
             vars,
         }
@@ -262,13 +346,15 @@ impl Tables {
 
     /// Whether fmi2SetReal(vrs, values) is valid in `machine` (independently of the FMU:
     /// the causality, variability and range of each variable, and no duplicates).
+    /// In Model Exchange's continuous-time mode only inputs may be set.
     fn set_real_valid(&self, machine: State, vrs: &[u32], values: &[f64]) -> bool {
         let before_init = matches!(machine, State::Instantiated | State::InitializationMode);
         vrs.iter().enumerate().all(|(i, vr)| {
             !vrs[..i].contains(vr)
                 && self.var(*vr).is_some_and(|v| {
                     v.var_type == railride::fmi::variables::VarType::Real
-                        && v.causality != Causality::Output
+                        && matches!(v.causality, Causality::Parameter | Causality::Input)
+                        && (machine != State::ContinuousTimeMode || v.causality == Causality::Input)
                         && (before_init || v.variability != Variability::Fixed)
                         && v.range.as_ref().is_some_and(|r| r.contains(values[i]))
                 })
@@ -288,6 +374,8 @@ struct Harness<'a> {
     buffer: Option<(Vec<c_char>, Run)>,
     calls: usize,
     rejected: usize,
+    /// Accepted calls of the Model Exchange functions (so that the test shows they ran).
+    me_accepted: usize,
 }
 
 type Reads = Vec<u64>;
@@ -399,6 +487,52 @@ fn exec(api: &Api, t: &Tables, c: C, run: &Run, op: &Op) -> (c_int, Reads) {
                 };
                 (st, vec![])
             }
+            Op::EnterEventMode => ((api.enter_event_mode)(c), vec![]),
+            Op::EnterContinuousTimeMode => ((api.enter_continuous_time_mode)(c), vec![]),
+            Op::NewDiscreteStates => {
+                let mut info = EventInfo::default();
+                let st = (api.new_discrete_states)(c, &mut info);
+                let reads = vec![
+                    info.new_discrete_states_needed as u64,
+                    info.terminate_simulation as u64,
+                    info.nominals_changed as u64,
+                    info.values_changed as u64,
+                    info.next_event_time_defined as u64,
+                    info.next_event_time.to_bits(),
+                ];
+                (st, reads)
+            }
+            Op::Completed => {
+                let (mut enter, mut terminate) = (7 as c_int, 7 as c_int);
+                let st = (api.completed_integrator_step)(c, 1, &mut enter, &mut terminate);
+                (st, vec![enter as u64, terminate as u64])
+            }
+            Op::SetTime(k) => ((api.set_time)(c, run.t + DT[*k as usize]), vec![]),
+            Op::SetStates(kind, size) => {
+                let mut x = states(t, run, *kind, *size);
+                let st = match kind {
+                    0..4 => (api.set_continuous_states)(c, x.as_ptr(), NX),
+                    4 | 5 => {
+                        x[*size as usize % NX] = [f64::NAN, f64::NEG_INFINITY][*kind as usize - 4];
+                        (api.set_continuous_states)(c, x.as_ptr(), NX)
+                    }
+                    6 => (api.set_continuous_states)(c, x.as_ptr(), NX - 1),
+                    _ => (api.set_continuous_states)(c, std::ptr::null(), NX),
+                };
+                (st, vec![])
+            }
+            Op::GetVector(k) => {
+                let mut v = vec![0.0; NX + 1];
+                let st = match k {
+                    0 => (api.get_continuous_states)(c, v.as_mut_ptr(), NX),
+                    1 => (api.get_derivatives)(c, v.as_mut_ptr(), NX),
+                    2 => (api.get_nominals)(c, v.as_mut_ptr(), NX),
+                    3 => (api.get_event_indicators)(c, v.as_mut_ptr(), 0),
+                    4 => (api.get_event_indicators)(c, v.as_mut_ptr(), 1),
+                    _ => (api.get_derivatives)(c, v.as_mut_ptr(), NX + 1),
+                };
+                (st, bits(&v))
+            }
             other => unreachable!("{other:?} is not replayed"),
         }
     }
@@ -492,23 +626,47 @@ fn predict(t: &Tables, run: &Run, machine: State, op: &Op) -> (Function, bool) {
             (f[k], false)
         }
         Op::NullInstance(_) => unreachable!("no instance"),
+        Op::EnterEventMode => (Function::EnterEventMode, true),
+        Op::NewDiscreteStates => (Function::NewDiscreteStates, true),
+        Op::EnterContinuousTimeMode => (Function::EnterContinuousTimeMode, true),
+        Op::Completed => (Function::CompletedIntegratorStep, true),
+        Op::SetTime(k) => {
+            let to = run.t + DT[*k as usize];
+            // as the coach compares: behind the commit by more than rounding is refused
+            let behind =
+                to < run.committed && run.committed - to > 1e-12 * run.committed.abs().max(1.0);
+            (Function::SetTime, to.is_finite() && !behind)
+        }
+        Op::SetStates(kind, _) => (Function::SetContinuousStates, *kind < 4),
+        Op::GetVector(k) => {
+            let f = [
+                Function::GetContinuousStates,
+                Function::GetDerivatives,
+                Function::GetNominalsOfContinuousStates,
+                Function::GetEventIndicators,
+                Function::GetEventIndicators,
+                Function::GetDerivatives,
+            ][*k as usize];
+            (f, *k < 4)
+        }
     }
 }
 
 impl<'a> Harness<'a> {
-    fn new(api: &'a Api, t: &'a Tables) -> Self {
+    fn new(api: &'a Api, t: &'a Tables, interface: Interface) -> Self {
         Harness {
             api,
             t,
-            fuzz: Instance::new(api),
-            reference: Instance::new(api),
-            run: Run::fresh(),
+            fuzz: Instance::of(api, interface),
+            reference: Instance::of(api, interface),
+            run: Run::fresh(interface),
             error: false,
             errors_logged: true,
             slots: [(std::ptr::null_mut(), None), (std::ptr::null_mut(), None)],
             buffer: None,
             calls: 0,
             rejected: 0,
+            me_accepted: 0,
         }
     }
 
@@ -525,7 +683,7 @@ impl<'a> Harness<'a> {
     fn check(&mut self, f: Function, valid: bool, status: c_int, log_from: usize) -> bool {
         self.calls += 1;
         let machine = self.machine();
-        let legal = f.allowed_in(Interface::CoSimulation, machine);
+        let legal = f.allowed_in(self.run.interface, machine);
         let expected = if !legal || !valid {
             ERROR
         } else if f == Function::GetStringStatus {
@@ -552,6 +710,9 @@ impl<'a> Harness<'a> {
             }
         } else {
             assert!(errors.is_empty(), "{f:?} accepted with error lines {log:?}");
+            if !f.belongs_to(Interface::CoSimulation) {
+                self.me_accepted += 1;
+            }
         }
         status != ERROR
     }
@@ -563,7 +724,7 @@ impl<'a> Harness<'a> {
     /// Replays an accepted op on the reference (when legal in its state); its reads.
     fn replay(&mut self, op: &Op) -> Option<Reads> {
         let (f, _) = predict(self.t, &self.run, self.run.machine, op);
-        if !f.allowed_in(Interface::CoSimulation, self.run.machine) {
+        if !f.allowed_in(self.run.interface, self.run.machine) {
             return None;
         }
         let (st, reads) = exec(self.api, self.t, self.reference.c, &self.run, op);
@@ -581,19 +742,30 @@ impl<'a> Harness<'a> {
             }
             Op::Enter => self.run.machine = State::InitializationMode,
             Op::Exit => {
-                self.run.machine = State::StepComplete;
+                self.run.machine = match self.run.interface {
+                    Interface::CoSimulation => State::StepComplete,
+                    Interface::ModelExchange => State::EventMode,
+                };
                 self.run.t = self.run.start;
+                self.run.committed = self.run.start;
             }
             Op::Terminate => self.run.machine = State::Terminated,
             Op::DoStep { h, .. } => self.run.t += H[*h as usize],
+            Op::EnterEventMode => self.run.machine = State::EventMode,
+            Op::EnterContinuousTimeMode => self.run.machine = State::ContinuousTimeMode,
+            Op::NewDiscreteStates | Op::Completed => self.run.committed = self.run.t,
+            Op::SetTime(k) => self.run.t += DT[*k as usize],
+            Op::SetStates(kind, size) => {
+                self.run.distance = states(self.t, &self.run, *kind, *size)[NX - 4];
+            }
             _ => {}
         }
     }
 
     /// A fresh reference that has seen the accepted calls of `run` in a straight line.
     fn rebuild(&mut self, run: Run) {
-        self.reference = Instance::new(self.api);
-        self.run = Run::fresh();
+        self.reference = Instance::of(self.api, run.interface);
+        self.run = Run::fresh(run.interface);
         for op in &run.history {
             self.replay(op);
             self.advance(op);
@@ -633,7 +805,7 @@ impl<'a> Harness<'a> {
                 let st = unsafe { (api.reset)(c) };
                 if self.check(Function::Reset, true, st, from) {
                     self.error = false;
-                    self.rebuild(Run::fresh());
+                    self.rebuild(Run::fresh(self.run.interface));
                 }
             }
             Op::Logging(k) => {
@@ -647,7 +819,7 @@ impl<'a> Harness<'a> {
                 // SAFETY: valid category strings.
                 let st = unsafe { (api.set_debug_logging)(c, on, cats.len(), cats.as_ptr()) };
                 let legal =
-                    Function::SetDebugLogging.allowed_in(Interface::CoSimulation, self.machine());
+                    Function::SetDebugLogging.allowed_in(self.run.interface, self.machine());
                 if self.check(Function::SetDebugLogging, *k != 5, st, from)
                     && legal
                     && matches!(k, 0 | 1 | 4)
@@ -705,7 +877,7 @@ impl<'a> Harness<'a> {
                 let (mut bytes, run) = self
                     .buffer
                     .clone()
-                    .unwrap_or_else(|| (vec![0x52; 24], Run::fresh()));
+                    .unwrap_or_else(|| (vec![0x52; 24], Run::fresh(self.run.interface)));
                 let mut valid = self.buffer.is_some();
                 let n = bytes.len();
                 match damage {
@@ -745,8 +917,8 @@ impl<'a> Harness<'a> {
     /// is), after a last comparison of every variable.
     fn finish(mut self) {
         let machine = self.machine();
-        if Function::GetReal.allowed_in(Interface::CoSimulation, machine)
-            && Function::GetReal.allowed_in(Interface::CoSimulation, self.run.machine)
+        if Function::GetReal.allowed_in(self.run.interface, machine)
+            && Function::GetReal.allowed_in(self.run.interface, self.run.machine)
         {
             let (st, reads) = exec(self.api, self.t, self.fuzz.c, &self.run, &Op::GetReal);
             assert_eq!(st, OK);
@@ -767,7 +939,7 @@ impl<'a> Harness<'a> {
 
 /// A legal start (also checked call by call), so that the random tail runs in every
 /// state, not mostly in the Error state.
-fn prefix(kind: u8) -> Vec<Op> {
+fn prefix(kind: u8, interface: Interface) -> Vec<Op> {
     let setup = Op::Setup {
         start: kind % 2,
         stop: kind % 3,
@@ -775,11 +947,21 @@ fn prefix(kind: u8) -> Vec<Op> {
     // picks 5.. are good values; picks below 14 * 20 are parameters and inputs
     let inputs = Op::SetReal(vec![(22 * 20 + 14 * 20 * 3, 9), (25 * 20, 12)]);
     let steps = Op::DoStep { off: false, h: 0 };
+    let running = match interface {
+        Interface::CoSimulation => vec![steps.clone(), steps],
+        Interface::ModelExchange => vec![
+            Op::NewDiscreteStates,
+            Op::EnterContinuousTimeMode,
+            Op::SetTime(0),
+            Op::SetStates(0, 1),
+            Op::Completed,
+        ],
+    };
     match kind {
         0 | 1 => vec![],
         2 => vec![setup, Op::Enter],
         3 | 4 => vec![setup, Op::Enter, inputs],
-        _ => vec![setup, Op::Enter, inputs, Op::Exit, steps.clone(), steps],
+        _ => [vec![setup, Op::Enter, inputs, Op::Exit], running].concat(),
     }
 }
 
@@ -801,6 +983,7 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
         AtomicUsize::new(0),
         AtomicUsize::new(0),
     );
+    let me_accepted = AtomicUsize::new(0);
     let started = std::time::Instant::now();
     let done = std::sync::atomic::AtomicBool::new(false);
     let attempts = AtomicUsize::new(0);
@@ -824,6 +1007,7 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
             .map(|k| {
                 let (api, tables) = (&api, &tables);
                 let (sequences, calls, rejected) = (&sequences, &calls, &rejected);
+                let me_accepted = &me_accepted;
                 let attempts = &attempts;
                 s.spawn(move || {
                     let mut runner = TestRunner::new(Config {
@@ -832,25 +1016,32 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
                         max_shrink_iters: 2000,
                         ..Config::default()
                     });
-                    let strategy = (0u8..6, prop::collection::vec(ops(), 1..10));
-                    let result = runner.run(&strategy, |(start, tail)| {
-                        let seq: Vec<Op> = prefix(start).into_iter().chain(tail).collect();
+                    let strategy = (0u8..6, any::<bool>(), prop::collection::vec(ops(), 1..10));
+                    let result = runner.run(&strategy, |(start, me, tail)| {
+                        let interface = if me {
+                            Interface::ModelExchange
+                        } else {
+                            Interface::CoSimulation
+                        };
+                        let seq: Vec<Op> =
+                            prefix(start, interface).into_iter().chain(tail).collect();
                         attempts.fetch_add(1, Relaxed);
                         let outcome =
                             std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                                let mut h = Harness::new(api, tables);
+                                let mut h = Harness::new(api, tables, interface);
                                 for op in &seq {
                                     h.apply(op);
                                 }
-                                let counts = (h.calls, h.rejected);
+                                let counts = (h.calls, h.rejected, h.me_accepted);
                                 h.finish();
                                 counts
                             }));
                         match outcome {
-                            Ok((c, r)) => {
+                            Ok((c, r, m)) => {
                                 sequences.fetch_add(1, Relaxed);
                                 calls.fetch_add(c, Relaxed);
                                 rejected.fetch_add(r, Relaxed);
+                                me_accepted.fetch_add(m, Relaxed);
                                 Ok(())
                             }
                             Err(e) => Err(TestCaseError::fail(
@@ -876,13 +1067,20 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
         }
     });
     let n = sequences.load(Relaxed);
+    let me = me_accepted.load(Relaxed);
     println!(
-        "fuzz: {n} sequences, {} calls ({} rejected), 0 crashes, 0 corrupted states, {:.1} s",
+        "fuzz: {n} sequences, {} calls ({} rejected, {me} accepted Model Exchange calls), 0 \
+         crashes, 0 corrupted states, {:.1} s",
         calls.load(Relaxed),
         rejected.load(Relaxed),
         started.elapsed().as_secs_f64()
     );
     assert!(n >= total, "{n} of {total} sequences ran");
+    // half the sequences are Model Exchange ones, a sixth of them with a running prefix
+    assert!(
+        me >= total / 4,
+        "only {me} Model Exchange calls were accepted"
+    );
     if total >= DOCUMENTED_SEQUENCES {
         common::figures::check_readme("fuzzed call sequences", n as u64);
     }
