@@ -1,5 +1,6 @@
 //! A second, independent FMI 2.0 and FMI 3.0 host: the `fmi` crate (0.8) imports the
-//! packaged FMUs (the FMI 3.0 one at the end of this file),
+//! packaged FMUs (the FMI 3.0 one and the FMI 2.0 Model Exchange host at the end of this
+//! file),
 //! parses its model description with its own schema code, instantiates it through its
 //! own bindings (bindgen on the official headers) and runs a co-simulation loop. The
 //! results must equal the library simulator's, and the exact directional derivatives
@@ -286,4 +287,250 @@ fn without_float_units(fmu: &std::path::Path, dir: &std::path::Path) -> std::pat
     }
     out.finish().unwrap();
     copy
+}
+
+/// One evaluation of the right-hand side through any host: time, inputs, states in,
+/// derivatives out.
+type Rhs<'a> = dyn FnMut(f64, &[f64; 4], &[f64], &mut [f64]) + 'a;
+
+/// The axle heights of the Model Exchange runs at time `t` (two frequencies, phased by
+/// the axle leads).
+fn axle_heights(t: f64, leads: &[f64; 4]) -> [f64; 4] {
+    std::array::from_fn(|j| {
+        2e-3 * (9.0 * (t + leads[j])).sin() + 5e-4 * (41.0 * (t + leads[j])).cos()
+    })
+}
+
+/// Classical RK4 with step `h` for `n` steps from `x`, through `rhs`; `commit` after
+/// each step (time, states).
+fn rk4(
+    x: &mut [f64],
+    h: f64,
+    n: usize,
+    leads: &[f64; 4],
+    rhs: &mut Rhs,
+    commit: &mut dyn FnMut(f64, &[f64]),
+) {
+    let nx = x.len();
+    let (mut k1, mut k2, mut k3, mut k4, mut y) = (
+        vec![0.0; nx],
+        vec![0.0; nx],
+        vec![0.0; nx],
+        vec![0.0; nx],
+        vec![0.0; nx],
+    );
+    for k in 0..n {
+        let t = k as f64 * h;
+        rhs(t, &axle_heights(t, leads), x, &mut k1);
+        for i in 0..nx {
+            y[i] = x[i] + 0.5 * h * k1[i];
+        }
+        let mid = axle_heights(t + 0.5 * h, leads);
+        rhs(t + 0.5 * h, &mid, &y, &mut k2);
+        for i in 0..nx {
+            y[i] = x[i] + 0.5 * h * k2[i];
+        }
+        rhs(t + 0.5 * h, &mid, &y, &mut k3);
+        for i in 0..nx {
+            y[i] = x[i] + h * k3[i];
+        }
+        rhs(t + h, &axle_heights(t + h, leads), &y, &mut k4);
+        for i in 0..nx {
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        commit(t + h, x);
+    }
+}
+
+/// The `fmi` crate as a Model Exchange host: it instantiates the packaged FMU for Model
+/// Exchange through its own bindings, runs the event iteration and an RK4 loop (axle
+/// inputs of two frequencies, 1 ms steps, 4 s) and must give the library's continuous
+/// `Coach` driven by the same loop bit for bit (the C ABI, the fmi crate's bindings and
+/// its reading of the model description change nothing). The exact Jacobian products
+/// of `fmi2GetDirectionalDerivative` with respect to states and inputs must equal
+/// central differences of `fmi2GetDerivatives` (exact up to rounding: the derivatives
+/// are linear in both, the comfort integrals' quadratic in the states).
+#[test]
+fn fmi_crate_as_a_model_exchange_host_matches_the_library_coach() {
+    use fmi::EventFlags;
+    use fmi::fmi2::instance::ModelExchange;
+    use railride::coach::{Coach, Input, N_CONTINUOUS_STATES as NX, Setting};
+    use railride::model::parts::Axle;
+
+    let import = import();
+    assert!(import.model_description().model_exchange.is_some());
+    let eta: Vec<u32> = (1..=4)
+        .map(|j| vr(&import, &format!("track.eta_{j}")))
+        .collect();
+    let leads = axle_leads_s(&vehicle(), SPEED_M_PER_S);
+    let (h, n) = (1e-3, 4000);
+
+    let mut inst = import.instantiate_me("fmi-crate-me", false, true).unwrap();
+    inst.setup_experiment(Some(1e-6), 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let mut flags = EventFlags::default();
+    let event = |inst: &mut fmi::fmi2::instance::Instance<fmi::ME>, flags: &mut EventFlags| {
+        flags.discrete_states_need_update = true;
+        while flags.discrete_states_need_update {
+            inst.new_discrete_states(flags).unwrap();
+        }
+        assert!(!flags.terminate_simulation);
+    };
+    event(&mut inst, &mut flags);
+    assert_eq!(flags.next_event_time, Some(5.0));
+    inst.enter_continuous_time_mode().unwrap();
+    let mut nominals = vec![0.0; NX];
+    inst.get_nominals_of_continuous_states(&mut nominals)
+        .unwrap();
+    assert!(nominals.iter().all(|v| *v > 0.0 && v.is_finite()));
+    let mut x_fmu = vec![0.0; NX];
+    inst.get_continuous_states(&mut x_fmu).unwrap();
+
+    let mut coach = Coach::new_continuous();
+    coach.start().unwrap();
+    coach.event_update().unwrap();
+    let mut x_lib = vec![0.0; NX];
+    coach.continuous_states(&mut x_lib).unwrap();
+    assert_eq!(x_fmu, x_lib, "the same static equilibrium");
+
+    {
+        let inst = std::cell::RefCell::new(&mut inst);
+        let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
+            let mut i = inst.borrow_mut();
+            i.set_time(t).unwrap();
+            i.set_real(&eta, e).unwrap();
+            i.set_continuous_states(x).unwrap();
+            i.get_derivatives(dx).unwrap();
+        };
+        let mut commit = |t: f64, x: &[f64]| {
+            let mut i = inst.borrow_mut();
+            i.set_time(t).unwrap();
+            i.set_real(&eta, &axle_heights(t, &leads)).unwrap();
+            i.set_continuous_states(x).unwrap();
+            let (mut enter, mut terminate) = (false, false);
+            i.completed_integrator_step(true, &mut enter, &mut terminate)
+                .unwrap();
+            assert!(!enter && !terminate, "no event before 5 s");
+        };
+        rk4(&mut x_fmu, h, n, &leads, &mut rhs, &mut commit);
+    }
+    {
+        let coach = std::cell::RefCell::new(&mut coach);
+        let set = |c: &mut Coach, t: f64, e: &[f64; 4], x: &[f64]| {
+            c.set_time(t).unwrap();
+            c.set_reals(
+                Axle::ALL
+                    .iter()
+                    .zip(e)
+                    .map(|(a, v)| (Setting::Input(Input::AxleHeight(*a)), *v)),
+            )
+            .unwrap();
+            c.set_continuous_states(x).unwrap();
+        };
+        let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
+            let mut c = coach.borrow_mut();
+            set(&mut c, t, e, x);
+            c.derivatives(dx).unwrap();
+        };
+        let mut commit = |t: f64, x: &[f64]| {
+            let mut c = coach.borrow_mut();
+            set(&mut c, t, &axle_heights(t, &leads), x);
+            assert!(!c.completed_integrator_step().unwrap());
+        };
+        rk4(&mut x_lib, h, n, &leads, &mut rhs, &mut commit);
+    }
+    let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(
+        bits(&x_fmu),
+        bits(&x_lib),
+        "fmi crate host vs library coach"
+    );
+    let aw_c = vr(&import, "comfort.aw_C");
+    let mut aw = [0.0];
+    inst.get_real(&[aw_c], &mut aw).unwrap();
+    assert!(aw[0].abs() > 1e-4, "the inputs move the coach: {}", aw[0]);
+
+    // exact Jacobian products against central differences of the derivatives
+    let states: Vec<u32> = ["states.z_c", "states.momentum_z_b1", "states.filter_B1_3"]
+        .iter()
+        .map(|n| vr(&import, n))
+        .collect();
+    let ders: Vec<u32> = [
+        "der(states.momentum_z_c)",
+        "der(states.filter_B1_1)",
+        "der(states.aw2_integral_B1)",
+    ]
+    .iter()
+    .map(|n| vr(&import, n))
+    .collect();
+    let index = |vr: u32| {
+        railride::coach::ContinuousState::all()
+            .iter()
+            .position(|s| railride::fmi::variables::table()[vr as usize].name == s.name())
+            .unwrap()
+    };
+    let mut worst = 0.0f64;
+    for known in states.iter().chain(&eta) {
+        let is_state = states.contains(known);
+        let delta = if is_state {
+            1e-4 * nominals[index(*known)]
+        } else {
+            1e-4
+        };
+        let mut probe = |d: f64, dx: &mut [f64]| {
+            if is_state {
+                let mut x = x_fmu.clone();
+                x[index(*known)] += d;
+                inst.set_continuous_states(&x).unwrap();
+            } else {
+                let mut e = [0.0];
+                inst.get_real(&[*known], &mut e).unwrap();
+                inst.set_real(&[*known], &[e[0] + d]).unwrap();
+            }
+            inst.get_derivatives(dx).unwrap();
+            // back to the point
+            if is_state {
+                inst.set_continuous_states(&x_fmu).unwrap();
+            } else {
+                let mut e = [0.0];
+                inst.get_real(&[*known], &mut e).unwrap();
+                inst.set_real(&[*known], &[e[0] - d]).unwrap();
+            }
+        };
+        let (mut up, mut down) = (vec![0.0; NX], vec![0.0; NX]);
+        probe(delta, &mut up);
+        probe(-delta, &mut down);
+        for u in &ders {
+            let mut exact = [0.0];
+            inst.get_directional_derivative(&[*u], &[*known], &[1.0], &mut exact)
+                .unwrap();
+            let k = railride::fmi::variables::table()[*u as usize]
+                .name
+                .strip_prefix("der(")
+                .and_then(|n| n.strip_suffix(')'))
+                .map(|n| vr(&import, n))
+                .map(index)
+                .unwrap();
+            let central = (up[k] - down[k]) / (2.0 * delta);
+            let scale = exact[0].abs().max(central.abs()).max(1e-300);
+            let error = (exact[0] - central).abs() / scale;
+            if exact[0] != 0.0 || central != 0.0 {
+                worst = worst.max(error);
+                assert!(
+                    error < 1e-6,
+                    "d {} / d {}: exact {:e}, central difference {central:e}",
+                    railride::fmi::variables::table()[*u as usize].name,
+                    railride::fmi::variables::table()[*known as usize].name,
+                    exact[0]
+                );
+            }
+        }
+    }
+    println!(
+        "fmi crate, Model Exchange: {n} RK4 steps bit for bit as the library coach; \
+         Jacobian products within {worst:.1e} of central differences"
+    );
+    inst.enter_event_mode().unwrap();
+    inst.terminate().unwrap();
 }
