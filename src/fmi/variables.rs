@@ -360,7 +360,7 @@ fn base_entries() -> Vec<Entry> {
 }
 
 /// The variables every interface has and, after the last of them, the independent
-/// variable `time` [s], which FMI 3.0 hosts expect declared (FMI 2.0 declares none):
+/// variable `time` \[s\], which FMI 3.0 hosts expect declared (FMI 2.0 declares none):
 /// the FMI 3.0 Co-Simulation FMU's variables, with the same value references as in
 /// [`table`] for all the others (it has no continuous states).
 pub fn table_with_time() -> Vec<Variable> {

@@ -8,7 +8,7 @@
 //! - [`machine`]: the FMI 3.0 state machine, its legality table as data, and what is
 //!   not offered (with the reason each refusal names).
 //! - [`model`]: value references dispatched onto the FMI-free [`crate::coach::Coach`]
-//!   through the dispatch both layers share ([`crate::fmi::model`]).
+//!   through the dispatch both layers share (`crate::fmi::model`).
 //! - `frame`: the framing of saved FMU states around the coach's byte format.
 //!
 //! Inputs are held over each communication step and every step is exact for them.

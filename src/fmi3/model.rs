@@ -1,5 +1,5 @@
 //! The model side of an FMI 3.0 instance: the shared dispatch of value references onto
-//! the coach ([`crate::fmi::model::Model`], the same as FMI 2.0's) with FMI 3.0's names
+//! the coach (`crate::fmi::model::Model`, the same as FMI 2.0's) with FMI 3.0's names
 //! in its messages, its base types (Float64 for the Reals, Int32 for `track.seed`,
 //! Int64 for the Enumeration `track.source`, as FMI 3.0 accesses enumerations), the
 //! independent variable `time` (after the others: value references are the FMI 2.0
