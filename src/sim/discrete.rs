@@ -1,19 +1,14 @@
-//! Exact discretisation of the coach system over one communication step, and a small
-//! cache of discretisations.
+//! The discretised coach system in the step kernel's layout, the kernel's generic body,
+//! and a small cache of discretisations.
 //!
-//! With the inputs a ramp over the step, u(t + s) = u0 + s du, the augmented state
-//! [x; u; du] obeys a linear system with the block matrix
-//! `[[A, B, 0], [0, 0, I], [0, 0, 0]]`, so one matrix exponential of that matrix times h
-//! gives `x(h) = Phi x0 + Gamma0 u0 + Gamma1 du` exactly: Gamma0 is the zero-order-hold
-//! input matrix and Gamma1 the first-order-hold correction for ramps.
-//!
-//! The momenta in the state are of order 1e3 while the coordinates are of order 1e-3, so
-//! A has entries from 1e-6 to 1e7. Before the exponential the block matrix is balanced by
-//! a diagonal similarity with powers of two (exact in floating point), which keeps the
-//! scaling-and-squaring of `exp()` short and accurate.
+//! A discretisation (Phi, Gamma0, Gamma1 over one step, [`crate::sim::exponential`]) is
+//! stored in row blocks of eight so that a step is a few short, register-resident
+//! multiply-adds; [`crate::sim::kernel`] compiles the body once per instruction set.
 
-use nalgebra::DMatrix;
-
+use crate::model::points::Point;
+pub use crate::sim::exponential::{discretise_dense, expm_balanced};
+use crate::sim::kernel::Kernel;
+use crate::sim::system::Output;
 use crate::sim::system::{CoachSystem, N_FILTER, N_VEHICLE, NU, NX, NY};
 
 /// What a discretisation depends on; compared bit for bit.
@@ -40,8 +35,20 @@ impl Key {
 
 /// Rows handled together: eight accumulators stay in registers over a whole row block.
 const LANES: usize = 8;
-/// One column segment of a row block.
-type Lane = [f64; LANES];
+/// One column segment of a row block: the coefficients of eight rows in one column,
+/// aligned to a cache line so that no 256- or 512-bit load of it straddles two lines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+pub(crate) struct Lane([f64; LANES]);
+const ZERO_LANE: Lane = Lane([0.0; LANES]);
+/// The next state as the kernel writes it: all rows of the padded layout.
+pub(crate) type StateRows = [Lane; STATE_BLOCKS];
+/// The outputs as the kernel writes them: all rows of the padded layout without the
+/// weighted accelerations' filter terms, and those terms.
+pub(crate) struct OutputRows {
+    blocks: [Lane; OUTPUT_BLOCKS],
+    filters: [f64; FILTER_BLOCKS],
+}
 /// Padded state length: vehicle rows 0..14 (+2 zero rows), filters at rows 16, 24, 32,
 /// so that every filter is exactly one row block.
 const NXP: usize = 40;
@@ -49,8 +56,13 @@ const NXP: usize = 40;
 const STATE_BLOCKS: usize = NXP / LANES;
 /// First padded row of the filters.
 const FILTER_ROW: usize = 16;
+/// Row block of the first filter.
+const FILTER_BLOCK: usize = FILTER_ROW / LANES;
+/// Row blocks of the filters, one per filter.
+const FILTER_BLOCKS: usize = STATE_BLOCKS - FILTER_BLOCK;
 /// Row blocks of the outputs (26 padded to 32).
 const OUTPUT_BLOCKS: usize = 4;
+const _: () = assert!(N_FILTER == LANES && NX == N_VEHICLE + FILTER_BLOCKS * N_FILTER);
 
 /// Position of state `i` in the padded layout.
 fn padded(i: usize) -> usize {
@@ -64,106 +76,35 @@ fn padded(i: usize) -> usize {
 /// One discretised system, stored in row blocks of eight in the block structure of the
 /// system, so that a step is a few short, register-resident multiply-adds with no
 /// allocation: the vehicle does not see the filters, and each filter sees the vehicle
-/// and itself.
+/// and itself. The state matrices are stored column by column with the row blocks of a
+/// column side by side, the order in which the kernel reads them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Discrete {
     /// What this was computed for.
     pub key: Key,
-    /// Phi on the vehicle states: `[row block][vehicle column]`.
-    phi_vehicle: [[Lane; N_VEHICLE]; STATE_BLOCKS],
-    /// Phi of each filter on its own states: `[filter][column]`.
-    phi_filter: [[Lane; N_FILTER]; 3],
-    /// Gamma0 (held inputs): `[row block][input]`.
-    gamma0: [[Lane; NU]; STATE_BLOCKS],
-    /// Gamma1 (input rates): `[row block][input]`.
-    gamma1: [[Lane; NU]; STATE_BLOCKS],
-    /// C on the vehicle states: `[output block][k]` for the k-th column of the block
-    /// that is not all zero (coordinates, rates and strokes are sparse rows).
-    c_vehicle: [[Lane; N_VEHICLE]; OUTPUT_BLOCKS],
-    /// Which vehicle column each entry of `c_vehicle` is, and how many there are.
-    c_columns: [([u8; N_VEHICLE], usize); OUTPUT_BLOCKS],
+    /// The instruction-set path [`Self::step`] and [`Self::outputs`] run on.
+    kernel: Kernel,
+    /// Phi on the vehicle states: `[vehicle column][row block]`.
+    phi_vehicle: [[Lane; STATE_BLOCKS]; N_VEHICLE],
+    /// Phi of each filter on its own states: `[column][filter]`.
+    phi_filter: [[Lane; FILTER_BLOCKS]; N_FILTER],
+    /// Gamma0 (held inputs): `[input][row block]`.
+    gamma0: [[Lane; STATE_BLOCKS]; NU],
+    /// Gamma1 (input rates): `[input][row block]`.
+    gamma1: [[Lane; STATE_BLOCKS]; NU],
+    /// C on the vehicle states: `[vehicle column][output block]`.
+    c_vehicle: [[Lane; OUTPUT_BLOCKS]; N_VEHICLE],
+    /// Per vehicle column, bit b set when the column is not all zero in output block b:
+    /// only those are added (coordinates, rates and strokes are sparse rows).
+    c_blocks: [u8; N_VEHICLE],
     /// Weighted output of each filter on its own states.
-    c_filter: [[f64; N_FILTER]; 3],
-    /// D: `[output block][k]` for the non-zero input columns of the block.
-    d: [[Lane; NU]; OUTPUT_BLOCKS],
-    /// Which input each entry of `d` is, and how many there are.
-    d_columns: [([u8; NU], usize); OUTPUT_BLOCKS],
+    c_filter: [[f64; N_FILTER]; FILTER_BLOCKS],
+    /// D: `[input][output block]`.
+    d: [[Lane; OUTPUT_BLOCKS]; NU],
+    /// Per input, bit b set when its column is not all zero in output block b.
+    d_blocks: [u8; NU],
     /// Largest entry that the block layout drops (zero up to round-off).
     pub dropped_max: f64,
-}
-
-/// Balances `m` in place by D^-1 m D with D a diagonal of powers of two (Parlett and
-/// Reinsch); returns the diagonal. Rows or columns that are zero off the diagonal are
-/// left alone.
-fn balance(m: &mut DMatrix<f64>) -> Vec<f64> {
-    let n = m.nrows();
-    let mut scale = vec![1.0; n];
-    for _sweep in 0..100 {
-        let mut converged = true;
-        for i in 0..n {
-            let c: f64 = (0..n).filter(|&j| j != i).map(|j| m[(j, i)].abs()).sum();
-            let r: f64 = (0..n).filter(|&j| j != i).map(|j| m[(i, j)].abs()).sum();
-            if c == 0.0 || r == 0.0 {
-                continue;
-            }
-            let (mut c2, mut f) = (c, 1.0);
-            let total = c + r;
-            while c2 < r / 2.0 {
-                f *= 2.0;
-                c2 *= 4.0;
-            }
-            while c2 > r * 2.0 {
-                f /= 2.0;
-                c2 /= 4.0;
-            }
-            if (c * f + r / f) < 0.95 * total {
-                converged = false;
-                scale[i] *= f;
-                for j in 0..n {
-                    m[(i, j)] /= f;
-                    m[(j, i)] *= f;
-                }
-            }
-        }
-        if converged {
-            break;
-        }
-    }
-    scale
-}
-
-/// exp(m) through balancing: exp(D^-1 m D) = D^-1 exp(m) D.
-pub fn expm_balanced(m: &DMatrix<f64>) -> DMatrix<f64> {
-    let mut b = m.clone();
-    let d = balance(&mut b);
-    let mut e = b.exp();
-    let n = m.nrows();
-    for i in 0..n {
-        for j in 0..n {
-            e[(i, j)] *= d[i] / d[j];
-        }
-    }
-    e
-}
-
-/// Phi, Gamma0 and Gamma1 of `sys` over a step of `step_s` seconds, as dense matrices.
-pub fn discretise_dense(
-    sys: &CoachSystem,
-    step_s: f64,
-) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let n = NX + 2 * NU;
-    let mut m = DMatrix::zeros(n, n);
-    m.view_mut((0, 0), (NX, NX)).copy_from(&(&sys.a * step_s));
-    m.view_mut((0, NX), (NX, NU)).copy_from(&(&sys.b * step_s));
-    for i in 0..NU {
-        m[(NX + i, NX + NU + i)] = step_s;
-    }
-    let e = expm_balanced(&m);
-    (
-        e.view((0, 0), (NX, NX)).into_owned(),
-        e.view((0, NX), (NX, NU)).into_owned(),
-        e.view((0, NX + NU), (NX, NU)).into_owned(),
-    )
 }
 
 impl Discrete {
@@ -173,18 +114,19 @@ impl Discrete {
     pub fn new(sys: &CoachSystem, key: Key) -> Box<Self> {
         let step_s = f64::from_bits(key.step_bits);
         let (phi, gamma0, gamma1) = discretise_dense(sys, step_s);
-        let zero = [0.0; LANES];
+        let zero = ZERO_LANE;
         let mut out = Box::new(Self {
             key,
-            phi_vehicle: [[zero; N_VEHICLE]; STATE_BLOCKS],
-            phi_filter: [[zero; N_FILTER]; 3],
-            gamma0: [[zero; NU]; STATE_BLOCKS],
-            gamma1: [[zero; NU]; STATE_BLOCKS],
-            c_vehicle: [[zero; N_VEHICLE]; OUTPUT_BLOCKS],
-            c_filter: [[0.0; N_FILTER]; 3],
-            c_columns: [([0; N_VEHICLE], 0); OUTPUT_BLOCKS],
-            d: [[zero; NU]; OUTPUT_BLOCKS],
-            d_columns: [([0; NU], 0); OUTPUT_BLOCKS],
+            kernel: Kernel::best(),
+            phi_vehicle: [[zero; STATE_BLOCKS]; N_VEHICLE],
+            phi_filter: [[zero; FILTER_BLOCKS]; N_FILTER],
+            gamma0: [[zero; STATE_BLOCKS]; NU],
+            gamma1: [[zero; STATE_BLOCKS]; NU],
+            c_vehicle: [[zero; OUTPUT_BLOCKS]; N_VEHICLE],
+            c_filter: [[0.0; N_FILTER]; FILTER_BLOCKS],
+            c_blocks: [0; N_VEHICLE],
+            d: [[zero; OUTPUT_BLOCKS]; NU],
+            d_blocks: [0; NU],
             dropped_max: 0.0,
         });
         let filter_of = |i: usize| (i >= N_VEHICLE).then(|| (i - N_VEHICLE) / N_FILTER);
@@ -194,131 +136,240 @@ impl Discrete {
             for j in 0..NX {
                 let v = phi[(i, j)];
                 match (filter_of(i), filter_of(j)) {
-                    (_, None) => out.phi_vehicle[block][j][lane] = v,
+                    (_, None) => out.phi_vehicle[j][block].0[lane] = v,
                     (Some(fi), Some(fj)) if fi == fj => {
-                        out.phi_filter[fi][(j - N_VEHICLE) % N_FILTER][lane] = v
+                        out.phi_filter[(j - N_VEHICLE) % N_FILTER][fi].0[lane] = v
                     }
                     _ => dropped = dropped.max(v.abs()),
                 }
             }
             for j in 0..NU {
-                out.gamma0[block][j][lane] = gamma0[(i, j)];
-                out.gamma1[block][j][lane] = gamma1[(i, j)];
+                out.gamma0[j][block].0[lane] = gamma0[(i, j)];
+                out.gamma1[j][block].0[lane] = gamma1[(i, j)];
             }
         }
-        let mut c_dense = [[zero; N_VEHICLE]; OUTPUT_BLOCKS];
-        let mut d_dense = [[zero; NU]; OUTPUT_BLOCKS];
         for y in 0..NY {
             let (block, lane) = (y / LANES, y % LANES);
             for j in 0..NU {
-                d_dense[block][j][lane] = sys.d[(y, j)];
+                out.d[j][block].0[lane] = sys.d[(y, j)];
             }
             for j in 0..NX {
                 let v = sys.c[(y, j)];
                 match filter_of(j) {
-                    None => c_dense[block][j][lane] = v,
+                    None => out.c_vehicle[j][block].0[lane] = v,
                     Some(f) if y == 3 + f => out.c_filter[f][(j - N_VEHICLE) % N_FILTER] = v,
                     Some(_) => dropped = dropped.max(v.abs()),
                 }
             }
         }
-        for b in 0..OUTPUT_BLOCKS {
-            for (j, col) in c_dense[b].iter().enumerate() {
-                if col.iter().any(|v| *v != 0.0) {
-                    let (idx, n) = &mut out.c_columns[b];
-                    out.c_vehicle[b][*n] = *col;
-                    idx[*n] = j as u8;
-                    *n += 1;
-                }
-            }
-            for (j, col) in d_dense[b].iter().enumerate() {
-                if col.iter().any(|v| *v != 0.0) {
-                    let (idx, n) = &mut out.d_columns[b];
-                    out.d[b][*n] = *col;
-                    idx[*n] = j as u8;
-                    *n += 1;
-                }
-            }
-        }
+        let nonzero = |blocks: &[Lane; OUTPUT_BLOCKS]| {
+            (0..OUTPUT_BLOCKS)
+                .filter(|b| blocks[*b].0.iter().any(|v| *v != 0.0))
+                .fold(0u8, |mask, b| mask | 1 << b)
+        };
+        out.c_blocks = out.c_vehicle.each_ref().map(nonzero);
+        out.d_blocks = out.d.each_ref().map(nonzero);
         out.dropped_max = dropped;
         out
     }
 
-    /// x <- Phi x + Gamma0 u (+ Gamma1 du when `du` is given).
+    /// x <- Phi x + Gamma0 u (+ Gamma1 du when `du` is given), on the widest
+    /// instruction-set path the CPU has ([`Kernel::best`]).
     #[inline]
     pub fn step(&self, x: &mut [f64; NX], u: &[f64; NU], du: Option<&[f64; NU]>) {
-        let mut xp = [0.0; NXP];
-        xp[..N_VEHICLE].copy_from_slice(&x[..N_VEHICLE]);
-        xp[FILTER_ROW..].copy_from_slice(&x[N_VEHICLE..]);
-        // inputs that are exactly zero (typically the active forces) cost nothing
-        let (mut active, mut n_active) = ([0usize; NU], 0);
-        for (j, uj) in u.iter().enumerate() {
-            if *uj != 0.0 {
-                active[n_active] = j;
-                n_active += 1;
-            }
-        }
-        let mut next = [0.0; NXP];
-        for (b, out) in next.chunks_exact_mut(LANES).enumerate() {
-            let mut acc = [0.0; LANES];
-            for (col, &xj) in self.phi_vehicle[b].iter().zip(xp[..N_VEHICLE].iter()) {
-                axpy(&mut acc, col, xj);
-            }
-            if b >= FILTER_ROW / LANES {
-                let k = b - FILTER_ROW / LANES;
-                let z = &xp[FILTER_ROW + k * N_FILTER..FILTER_ROW + (k + 1) * N_FILTER];
-                for (col, &zj) in self.phi_filter[k].iter().zip(z.iter()) {
-                    axpy(&mut acc, col, zj);
-                }
-            }
-            for &j in &active[..n_active] {
-                axpy(&mut acc, &self.gamma0[b][j], u[j]);
-            }
-            if let Some(du) = du {
-                for (col, &dj) in self.gamma1[b].iter().zip(du.iter()) {
-                    axpy(&mut acc, col, dj);
-                }
-            }
-            out.copy_from_slice(&acc);
-        }
-        x[..N_VEHICLE].copy_from_slice(&next[..N_VEHICLE]);
-        x[N_VEHICLE..].copy_from_slice(&next[FILTER_ROW..]);
+        self.step_on(self.kernel, x, u, du);
     }
 
-    /// y = C x + D u.
+    /// y = C x + D u, on the path of [`Self::step`].
     #[inline]
     pub fn outputs(&self, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
-        let mut all = [0.0; OUTPUT_BLOCKS * LANES];
-        for (b, out) in all.chunks_exact_mut(LANES).enumerate() {
-            let mut acc = [0.0; LANES];
-            let (idx, n) = &self.c_columns[b];
-            for (col, j) in self.c_vehicle[b][..*n].iter().zip(idx.iter()) {
-                axpy(&mut acc, col, x[*j as usize]);
+        self.outputs_on(self.kernel, x, u, y);
+    }
+
+    /// [`Self::step`] on the path of `kernel` (the same bits on every path).
+    #[inline]
+    pub fn step_on(
+        &self,
+        kernel: Kernel,
+        x: &mut [f64; NX],
+        u: &[f64; NU],
+        du: Option<&[f64; NU]>,
+    ) {
+        // The kernel returns every padded row, so that the compiler keeps each row block
+        // whole in one register instead of splitting off the two padding rows.
+        let next = kernel.step(self, x, u, du);
+        x[..LANES].copy_from_slice(&next[0].0);
+        x[LANES..N_VEHICLE].copy_from_slice(&next[1].0[..N_VEHICLE - LANES]);
+        for (k, block) in next[FILTER_BLOCK..].iter().enumerate() {
+            x[N_VEHICLE + k * N_FILTER..][..N_FILTER].copy_from_slice(&block.0);
+        }
+    }
+
+    /// [`Self::outputs`] on the path of `kernel` (the same bits on every path).
+    #[inline]
+    pub fn outputs_on(&self, kernel: Kernel, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
+        let rows = kernel.outputs(self, x, u);
+        for (block, out) in rows.blocks.iter().zip(y.chunks_mut(LANES)) {
+            out.copy_from_slice(&block.0[..out.len()]);
+        }
+        for (k, term) in rows.filters.iter().enumerate() {
+            y[Output::WeightedAcceleration(Point::ALL[k]).index()] += term;
+        }
+    }
+
+    /// Multiply-adds of one [`Self::step`] and [`Self::outputs`] with the inputs `u`
+    /// and, for a ramp, their rates `du`, as the kernel executes them: 8 per column of a
+    /// row block (the padding rows included), none for a zero input or rate, the output
+    /// blocks over every vehicle column (their path for a finite state), and the three
+    /// filter dot products.
+    pub fn multiply_adds(&self, u: &[f64; NU], du: Option<&[f64; NU]>) -> usize {
+        let nonzero = |v: &[f64; NU]| v.iter().filter(|v| **v != 0.0).count();
+        let (inputs, rates) = (nonzero(u), du.map_or(0, nonzero));
+        let step = LANES * (STATE_BLOCKS * (N_VEHICLE + inputs + rates) + FILTER_BLOCKS * N_FILTER);
+        let outputs = LANES * OUTPUT_BLOCKS * (N_VEHICLE + inputs) + FILTER_BLOCKS * N_FILTER;
+        step + outputs
+    }
+
+    /// The kernel of [`Self::step`], compiled once per instruction set by
+    /// [`crate::sim::kernel`]. Each row's products are added in one fixed order, columns
+    /// ascending: the vehicle states, the row's filter states, the inputs, the input
+    /// rates. `ALL_BLOCKS` only chooses whether the five row blocks are accumulated
+    /// together (wide registers) or two at a time, which does not change that order.
+    ///
+    /// Inputs and rates that are exactly zero are skipped (typically the active forces):
+    /// their products are zeros, and adding a zero leaves every sum as it is (a sum that
+    /// starts at +0 is never -0), so skipping them does not change a bit.
+    #[inline(always)]
+    pub(crate) fn step_rows<const ALL_BLOCKS: bool>(
+        &self,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        du: Option<&[f64; NU]>,
+    ) -> StateRows {
+        let mut next = [ZERO_LANE; STATE_BLOCKS];
+        if ALL_BLOCKS {
+            self.rows::<0, STATE_BLOCKS>(x, u, du, &mut next);
+        } else {
+            self.rows::<0, 2>(x, u, du, &mut next);
+            self.rows::<2, 2>(x, u, du, &mut next);
+            self.rows::<4, 1>(x, u, du, &mut next);
+        }
+        next
+    }
+
+    /// Row blocks `FIRST..FIRST + COUNT` of the next state into `next`.
+    #[inline(always)]
+    fn rows<const FIRST: usize, const COUNT: usize>(
+        &self,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        du: Option<&[f64; NU]>,
+        next: &mut StateRows,
+    ) {
+        let mut acc = [[0.0; LANES]; COUNT];
+        for (col, &xj) in self.phi_vehicle.iter().zip(x[..N_VEHICLE].iter()) {
+            for (a, c) in acc.iter_mut().zip(&col[FIRST..FIRST + COUNT]) {
+                axpy(a, &c.0, xj);
             }
-            let (idx, n) = &self.d_columns[b];
-            for (col, j) in self.d[b][..*n].iter().zip(idx.iter()) {
-                let uj = u[*j as usize];
-                if uj != 0.0 {
-                    axpy(&mut acc, col, uj);
+        }
+        for (j, col) in self.phi_filter.iter().enumerate() {
+            for (b, a) in acc.iter_mut().enumerate() {
+                if let Some(k) = (FIRST + b).checked_sub(FILTER_BLOCK) {
+                    axpy(a, &col[k].0, x[N_VEHICLE + k * N_FILTER + j]);
                 }
             }
-            out.copy_from_slice(&acc);
         }
-        for (k, row) in self.c_filter.iter().enumerate() {
+        for (col, &uj) in self.gamma0.iter().zip(u) {
+            if uj != 0.0 {
+                for (a, c) in acc.iter_mut().zip(&col[FIRST..FIRST + COUNT]) {
+                    axpy(a, &c.0, uj);
+                }
+            }
+        }
+        if let Some(du) = du {
+            for (col, &dj) in self.gamma1.iter().zip(du) {
+                if dj != 0.0 {
+                    for (a, c) in acc.iter_mut().zip(&col[FIRST..FIRST + COUNT]) {
+                        axpy(a, &c.0, dj);
+                    }
+                }
+            }
+        }
+        for (n, a) in next[FIRST..FIRST + COUNT].iter_mut().zip(acc) {
+            n.0 = a;
+        }
+    }
+
+    /// The kernel of [`Self::outputs`] (see [`Self::step_rows`]): per output block the
+    /// vehicle columns, ascending, then the non-zero inputs; then the weighted
+    /// accelerations add their filter's dot product. The four blocks are accumulated
+    /// together.
+    ///
+    /// Columns that are all zero in a block are left out of it. With finite states and
+    /// inputs (always, short of a diverged run) adding their zero products changes no
+    /// bit, and the blocks are accumulated over every column without a branch; a
+    /// non-finite value (whose product with zero is NaN) takes the exact sparse loop.
+    #[inline(always)]
+    pub(crate) fn output_rows(&self, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
+        let mut finite = true;
+        for v in x {
+            finite &= v.is_finite();
+        }
+        for v in u {
+            finite &= v.is_finite();
+        }
+        let mut acc = [[0.0; LANES]; OUTPUT_BLOCKS];
+        if finite {
+            for (col, &xj) in self.c_vehicle.iter().zip(x) {
+                for (a, c) in acc.iter_mut().zip(col) {
+                    axpy(a, &c.0, xj);
+                }
+            }
+            for (col, &uj) in self.d.iter().zip(u) {
+                if uj != 0.0 {
+                    for (a, c) in acc.iter_mut().zip(col) {
+                        axpy(a, &c.0, uj);
+                    }
+                }
+            }
+        } else {
+            for ((col, mask), &xj) in self.c_vehicle.iter().zip(&self.c_blocks).zip(x) {
+                for (b, (a, c)) in acc.iter_mut().zip(col).enumerate() {
+                    if mask & 1 << b != 0 {
+                        axpy(a, &c.0, xj);
+                    }
+                }
+            }
+            for ((col, mask), &uj) in self.d.iter().zip(&self.d_blocks).zip(u) {
+                if uj != 0.0 {
+                    for (b, (a, c)) in acc.iter_mut().zip(col).enumerate() {
+                        if mask & 1 << b != 0 {
+                            axpy(a, &c.0, uj);
+                        }
+                    }
+                }
+            }
+        }
+        // added to the rows by the caller: kept apart, the three rows do not split the
+        // vector registers of the first block
+        let filters = std::array::from_fn(|k| {
             let z0 = N_VEHICLE + k * N_FILTER;
-            all[3 + k] += row
+            self.c_filter[k]
                 .iter()
                 .zip(x[z0..z0 + N_FILTER].iter())
                 .map(|(c, z)| c * z)
-                .sum::<f64>();
+                .sum::<f64>()
+        });
+        OutputRows {
+            blocks: acc.map(Lane),
+            filters,
         }
-        y.copy_from_slice(&all[..NY]);
     }
 }
 
 /// acc += col * s, eight lanes (the compiler keeps `acc` in vector registers).
 #[inline(always)]
-fn axpy(acc: &mut Lane, col: &Lane, s: f64) {
+fn axpy(acc: &mut [f64; LANES], col: &[f64; LANES], s: f64) {
     for (a, c) in acc.iter_mut().zip(col.iter()) {
         *a += c * s;
     }
@@ -367,13 +418,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn balanced_exponential_matches_plain_one_on_a_tame_matrix() {
-        let m = DMatrix::from_row_slice(3, 3, &[-1.0, 2.0, 0.0, 0.0, -3.0, 1e3, 0.0, 0.0, -0.5]);
-        let (a, b) = (expm_balanced(&(&m * 0.01)), (&m * 0.01).exp());
-        assert!((a - b).amax() < 1e-12);
-    }
-
-    #[test]
     fn the_block_layout_drops_only_round_off() {
         use crate::model::matrices::Vehicle;
         use crate::model::params::VehicleParams;
@@ -388,14 +432,5 @@ mod tests {
             let d = Discrete::new(&sys, Key::new(h, op.zeta_c, op.damping_factor));
             assert!(d.dropped_max < 1e-13, "h = {h}: {}", d.dropped_max);
         }
-    }
-
-    #[test]
-    fn exponential_of_a_rotation() {
-        let w = 2.0;
-        let m = DMatrix::from_row_slice(2, 2, &[0.0, w, -w, 0.0]);
-        let e = expm_balanced(&m);
-        assert!((e[(0, 0)] - w.cos()).abs() < 1e-14);
-        assert!((e[(0, 1)] - w.sin()).abs() < 1e-14);
     }
 }

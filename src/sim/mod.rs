@@ -2,7 +2,10 @@
 //! FMU, in safe Rust and without any FMI notion (no value references, no pointers).
 //!
 //! - [`system`]: vehicle + three W_ab filters as one linear system, and its outputs.
-//! - [`discrete`]: exact discretisation over a step (held or ramped inputs) and a cache.
+//! - [`exponential`]: exact discretisation over a step (held or ramped inputs).
+//! - [`discrete`]: the discretisation in the step kernel's layout, and a cache.
+//! - [`kernel`]: the instruction-set path (SSE2, AVX2, AVX-512) of the step, chosen at
+//!   run time; every path gives the same bits.
 //! - [`continuous`]: the same A, B, C, D evaluated at a point (derivatives and outputs)
 //!   for hosts that integrate the states themselves, and a cache.
 //! - [`stepper`]: the [`Simulator`] that owns the state and the input side.
@@ -36,6 +39,11 @@
 
 pub mod continuous;
 pub mod discrete;
+pub mod exponential;
+// The one place with `unsafe` outside the C ABI: calls of the `#[target_feature]`
+// instantiations of the kernel after run-time detection (see the module).
+#[allow(unsafe_code)]
+pub mod kernel;
 pub mod stepper;
 pub mod system;
 
