@@ -60,6 +60,8 @@ const FILTER_ROW: usize = 16;
 const FILTER_BLOCK: usize = FILTER_ROW / LANES;
 /// Row blocks of the filters, one per filter.
 const FILTER_BLOCKS: usize = STATE_BLOCKS - FILTER_BLOCK;
+/// The three filters' dot products side by side, padded to a vector of four.
+const FILTER_LANES: usize = FILTER_BLOCKS + 1;
 /// Row blocks of the outputs (26 padded to 32).
 const OUTPUT_BLOCKS: usize = 4;
 const _: () = assert!(N_FILTER == LANES && NX == N_VEHICLE + FILTER_BLOCKS * N_FILTER);
@@ -97,8 +99,10 @@ pub struct Discrete {
     /// Per vehicle column, bit b set when the column is not all zero in output block b:
     /// only those are added (coordinates, rates and strokes are sparse rows).
     c_blocks: [u8; N_VEHICLE],
-    /// Weighted output of each filter on its own states.
-    c_filter: [[f64; N_FILTER]; FILTER_BLOCKS],
+    /// Weighted output of each filter on its own states: `[column][filter]`, the filters
+    /// side by side (a fourth lane of zeros) so that the three dot products run in one
+    /// vector.
+    c_filter: [[f64; FILTER_LANES]; N_FILTER],
     /// D: `[input][output block]`.
     d: [[Lane; OUTPUT_BLOCKS]; NU],
     /// Per input, bit b set when its column is not all zero in output block b.
@@ -123,7 +127,7 @@ impl Discrete {
             gamma0: [[zero; STATE_BLOCKS]; NU],
             gamma1: [[zero; STATE_BLOCKS]; NU],
             c_vehicle: [[zero; OUTPUT_BLOCKS]; N_VEHICLE],
-            c_filter: [[0.0; N_FILTER]; FILTER_BLOCKS],
+            c_filter: [[0.0; FILTER_LANES]; N_FILTER],
             c_blocks: [0; N_VEHICLE],
             d: [[zero; OUTPUT_BLOCKS]; NU],
             d_blocks: [0; NU],
@@ -157,7 +161,7 @@ impl Discrete {
                 let v = sys.c[(y, j)];
                 match filter_of(j) {
                     None => out.c_vehicle[j][block].0[lane] = v,
-                    Some(f) if y == 3 + f => out.c_filter[f][(j - N_VEHICLE) % N_FILTER] = v,
+                    Some(f) if y == 3 + f => out.c_filter[(j - N_VEHICLE) % N_FILTER][f] = v,
                     Some(_) => dropped = dropped.max(v.abs()),
                 }
             }
@@ -352,14 +356,18 @@ impl Discrete {
         }
         // added to the rows by the caller: kept apart, the three rows do not split the
         // vector registers of the first block
-        let filters = std::array::from_fn(|k| {
-            let z0 = N_VEHICLE + k * N_FILTER;
-            self.c_filter[k]
-                .iter()
-                .zip(x[z0..z0 + N_FILTER].iter())
-                .map(|(c, z)| c * z)
-                .sum::<f64>()
-        });
+        // Each filter's dot product adds its products in column order, p0 + p1 + ... + p7
+        // (what the sum of an iterator gives: it starts from -0, and -0 + p0 is p0), one
+        // filter per lane.
+        let mut dots = [0.0; FILTER_LANES];
+        for (j, c) in self.c_filter.iter().enumerate() {
+            let z0 = N_VEHICLE + j;
+            let z = [x[z0], x[z0 + N_FILTER], x[z0 + 2 * N_FILTER], 0.0];
+            for ((d, c), z) in dots.iter_mut().zip(c).zip(z) {
+                *d = if j == 0 { c * z } else { *d + c * z };
+            }
+        }
+        let filters = std::array::from_fn(|k| dots[k]);
         OutputRows {
             blocks: acc.map(Lane),
             filters,
@@ -390,12 +398,22 @@ pub const CACHE_SIZE: usize = 8;
 
 impl Cache {
     /// The discretisation for `key`, computed with `system()` if it is not cached.
+    #[inline]
     pub fn get(&mut self, key: Key, system: impl FnOnce() -> CoachSystem) -> &Discrete {
+        // every step but the first after a change asks for the one used last: one
+        // comparison, inlined into the step
+        if !self.entries.first().is_some_and(|e| e.key == key) {
+            self.bring_to_front(key, system);
+        }
+        &self.entries[0]
+    }
+
+    /// Moves the entry of `key` to the front, computing it if it is not cached.
+    #[inline(never)]
+    fn bring_to_front(&mut self, key: Key, system: impl FnOnce() -> CoachSystem) {
         if let Some(pos) = self.entries.iter().position(|e| e.key == key) {
-            if pos != 0 {
-                let e = self.entries.remove(pos);
-                self.entries.insert(0, e);
-            }
+            let e = self.entries.remove(pos);
+            self.entries.insert(0, e);
         } else {
             let d = Discrete::new(&system(), key);
             self.computed += 1;
@@ -404,7 +422,6 @@ impl Cache {
             }
             self.entries.insert(0, d);
         }
-        &self.entries[0]
     }
 
     /// Forgets everything (the vehicle changed).
