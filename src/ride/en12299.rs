@@ -43,7 +43,8 @@ pub fn percentile_sorted(sorted: &[f64], p: f64) -> f64 {
         1 => sorted[0],
         n => {
             let position = (n - 1) as f64 * p.clamp(0.0, 1.0);
-            let lo = position.floor() as usize;
+            // position >= 0, so truncation is the floor (without a libm call)
+            let lo = position as usize;
             if lo + 1 >= n {
                 return sorted[n - 1];
             }
@@ -197,11 +198,16 @@ impl ComfortStatistics {
             duration_s,
             Range::open(0.0, f64::INFINITY).describe("positive and finite"),
         )?;
-        let span = duration_s / self.sample_time_s;
-        let span = if (span - 1.0).abs() <= 1e-9 {
+        // a step of the sample time, the usual case, is one sample (h / h is exactly 1)
+        let span = if duration_s == self.sample_time_s {
             1.0
         } else {
-            span
+            let span = duration_s / self.sample_time_s;
+            if (span - 1.0).abs() <= 1e-9 {
+                1.0
+            } else {
+                span
+            }
         };
         self.push_span(weighted_acceleration_m_per_s2, span)
     }
