@@ -123,6 +123,9 @@ pub struct RandomTrack {
     /// Filter state at grid point `newest_index`.
     state: [f64; 2],
     newest_index: u64,
+    /// Where grid point `newest_index` is in `ring` (its index modulo the length), kept
+    /// up to date so that a lookup needs no integer division.
+    newest_slot: usize,
     /// Heights \[m\] of grid point k at `ring[k % ring.len()]`.
     ring: Vec<f64>,
 }
@@ -173,6 +176,7 @@ impl RandomTrack {
             rng,
             state,
             newest_index: 0,
+            newest_slot: 0,
             ring,
         })
     }
@@ -256,8 +260,12 @@ impl RandomTrack {
             p[1][0] * x[0] + p[1][1] * x[1] + l10 * z0 + l11 * z1,
         ];
         self.newest_index += 1;
-        let cap = self.ring.len() as u64;
-        self.ring[(self.newest_index % cap) as usize] = self.state[1];
+        self.newest_slot = if self.newest_slot + 1 == self.ring.len() {
+            0
+        } else {
+            self.newest_slot + 1
+        };
+        self.ring[self.newest_slot] = self.state[1];
     }
 
     /// The grid cell holding `distance_m` and the position in it, generating forward
@@ -271,7 +279,8 @@ impl RandomTrack {
                 Range::closed(RAIL_START_M, RAIL_START_M + 1e15 * self.spacing_m),
             ));
         }
-        let k = u.floor() as u64;
+        // u >= 0, so truncation is the floor (without a libm call on plain x86-64)
+        let k = u as u64;
         let frac = u - k as f64;
         while self.newest_index < k + 1 {
             self.advance();
@@ -288,8 +297,17 @@ impl RandomTrack {
         Ok((k, frac))
     }
 
+    /// The height of grid point `index`, which must be in the kept history (as
+    /// `locate` ensures): counted back from the newest slot.
     fn grid_height(&self, index: u64) -> f64 {
-        self.ring[(index % self.ring.len() as u64) as usize]
+        let back = (self.newest_index - index) as usize;
+        debug_assert!(back < self.ring.len(), "grid point {index} is not kept");
+        let slot = if back <= self.newest_slot {
+            self.newest_slot - back
+        } else {
+            self.newest_slot + self.ring.len() - back
+        };
+        self.ring[slot]
     }
 
     /// Rail height \[m\] at `distance_m`, linear between grid points.
@@ -298,7 +316,9 @@ impl RandomTrack {
     /// ([`Self::oldest_distance_m`]); queries ahead of the generated rail extend it, at
     /// a cost proportional to the distance jumped (about 30 ns per grid point).
     pub fn height_at(&mut self, distance_m: f64) -> Result<f64, Error> {
-        Ok(self.height_and_slope_at(distance_m)?.0)
+        let (k, frac) = self.locate(distance_m)?;
+        let (a, b) = (self.grid_height(k), self.grid_height(k + 1));
+        Ok(a + frac * (b - a))
     }
 
     /// Rail height \[m\] and slope d eta / ds \[m/m\] at `distance_m`. The slope is that of
@@ -370,6 +390,7 @@ impl RandomTrack {
         }
         track.state = state;
         track.newest_index = newest_index;
+        track.newest_slot = (newest_index % ring.len() as u64) as usize;
         track.ring = ring;
         Ok(track)
     }
