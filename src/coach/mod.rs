@@ -48,7 +48,7 @@ pub use quantities::{ComfortOutput, Input, IntegerParameter, Observable, Paramet
 pub use state::{CoachState, Frame};
 pub use track::TrackParams;
 
-use crate::error::Error;
+use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
 use crate::model::params::{PARAMETERS, VehicleParams};
 use crate::model::parts::Axle;
@@ -210,22 +210,39 @@ impl Coach {
         }
     }
 
-    /// Checks one value of a [`Self::set_reals`] call without storing it.
+    /// Checks one value of a [`Self::set_reals`] call without storing it. Inlined into
+    /// the loop over the values (a master sets inputs every step); the messages are
+    /// built out of line, only when a value is refused.
+    #[inline]
     fn check_real(&self, what: Setting, v: f64) -> Result<(), Error> {
         let range = match what {
             Setting::Parameter(p) => {
                 if !p.tunable() && !self.configurable() {
-                    return Err(Error::Argument(format!(
-                        "{} is a fixed parameter: it can only be set before the run starts",
-                        p.name()
-                    )));
+                    return Err(Self::fixed_after_start(p));
                 }
                 p.range()
             }
             Setting::Input(i) => i.range(),
         };
         // the range check also refuses NaN and infinities, and names the range
-        Error::check(what.name(), v, range).map(|_| ())
+        if range.contains(v) {
+            Ok(())
+        } else {
+            Err(Self::out_of_range(what, v, range))
+        }
+    }
+
+    #[cold]
+    fn fixed_after_start(p: Parameter) -> Error {
+        Error::Argument(format!(
+            "{} is a fixed parameter: it can only be set before the run starts",
+            p.name()
+        ))
+    }
+
+    #[cold]
+    fn out_of_range(what: Setting, v: f64, range: Range) -> Error {
+        Error::parameter(what.name(), v, range)
     }
 
     /// Sets parameters and inputs; all values are checked before any is stored. A new

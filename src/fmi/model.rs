@@ -9,7 +9,7 @@
 
 use crate::coach::{
     Coach, CoachState, ContinuousState, EventUpdate, Frame, Input, Known, Lifecycle,
-    N_CONTINUOUS_STATES, Observable, Setting, Unknown,
+    N_CONTINUOUS_STATES, Observable, Parameter, Setting, Unknown,
 };
 use crate::error::Error;
 use crate::fmi::FmiError;
@@ -67,9 +67,60 @@ impl Names {
 pub struct Model {
     coach: Coach,
     table: Vec<Variable>,
+    /// What the Real getters and setters need of each variable, by value reference: a
+    /// table entry is about 150 bytes (names, description, unit), so a call that looked
+    /// at 26 of them read several fields of 26 entries; these are small entries side by
+    /// side.
+    access: Vec<Access>,
     /// The position of each simulator output in the coach's output vector, by value
-    /// reference, so reading outputs is an index, not a search.
-    output_slots: Vec<Option<u8>>,
+    /// reference (`NOT_SIM` for the other variables), so reading outputs is an index,
+    /// not a search: the usual read, of simulator outputs only, looks at one byte per
+    /// value reference.
+    sim_slot: Vec<u8>,
+}
+
+/// `sim_slot` of a variable that is not a simulator output.
+const NOT_SIM: u8 = u8::MAX;
+const _: () = assert!(NY < NOT_SIM as usize);
+
+/// How a variable is read and set through the Real functions, derived once from its
+/// table entry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Access {
+    /// A simulator output: its position in the coach's output vector.
+    SimOutput(u8),
+    /// Another Real output (distance, applied heights, comfort statistics).
+    Output(Observable),
+    /// A Real parameter; `fixed` when it can only be set before initialization ends.
+    Parameter { parameter: Parameter, fixed: bool },
+    /// A Real input.
+    Input(Input),
+    /// The independent variable (FMI 3.0's `time`).
+    Time,
+    /// A continuous state (read here, set through the state-vector functions).
+    State(ContinuousState),
+    /// The time derivative of a continuous state (read only).
+    Derivative(ContinuousState),
+    /// An Integer or Enumeration variable.
+    Integer,
+}
+
+impl Access {
+    fn of(var: &Variable) -> Self {
+        match var.binding {
+            Binding::Output(Observable::Sim(o)) => Access::SimOutput(o.index() as u8),
+            Binding::Output(q) => Access::Output(q),
+            Binding::Parameter(parameter) => Access::Parameter {
+                parameter,
+                fixed: var.variability == Variability::Fixed,
+            },
+            Binding::Input(i) => Access::Input(i),
+            Binding::Time => Access::Time,
+            Binding::State(s) => Access::State(s),
+            Binding::Derivative(s) => Access::Derivative(s),
+            Binding::Integer(_) => Access::Integer,
+        }
+    }
 }
 
 impl Default for Model {
@@ -91,17 +142,19 @@ impl Model {
     }
 
     fn with_coach(table: Vec<Variable>, coach: Coach) -> Self {
-        let output_slots = table
+        let access: Vec<Access> = table.iter().map(Access::of).collect();
+        let sim_slot = access
             .iter()
-            .map(|v| match v.binding {
-                Binding::Output(Observable::Sim(o)) => Some(o.index() as u8),
-                _ => None,
+            .map(|a| match a {
+                Access::SimOutput(k) => *k,
+                _ => NOT_SIM,
             })
             .collect();
         Self {
             coach,
             table,
-            output_slots,
+            access,
+            sim_slot,
         }
     }
 }
@@ -254,21 +307,33 @@ impl Model {
     ) -> Result<(), FmiError> {
         no_duplicates(vrs)?;
         for vr in vrs {
-            let var = self.settable(names, *vr, before_init)?;
-            if var.var_type != VarType::Real {
-                return Err(Self::wrong_type(names, var, true));
+            match self.access.get(*vr as usize) {
+                Some(Access::Input(_) | Access::Parameter { fixed: false, .. }) => {}
+                Some(Access::Parameter { fixed: true, .. }) if before_init => {}
+                _ => return Err(self.unsettable_real(names, *vr, before_init)),
             }
         }
-        let table = &self.table;
+        let access = &self.access;
         let settings = vrs
             .iter()
             .zip(values)
-            .map(|(vr, v)| match table[*vr as usize].binding {
-                Binding::Parameter(p) => (Setting::Parameter(p), *v),
-                Binding::Input(i) => (Setting::Input(i), *v),
+            .map(|(vr, v)| match access[*vr as usize] {
+                Access::Parameter { parameter, .. } => (Setting::Parameter(parameter), *v),
+                Access::Input(i) => (Setting::Input(i), *v),
                 other => unreachable!("a settable Real is a parameter or an input: {other:?}"),
             });
         Ok(self.coach.set_reals(settings)?)
+    }
+
+    /// Why `vr` cannot be set as a Real: the checks of the table in their order
+    /// (unknown, an output, a state or derivative, the independent variable, a fixed
+    /// parameter after initialization, another base type).
+    #[cold]
+    fn unsettable_real(&self, names: &Names, vr: u32, before_init: bool) -> FmiError {
+        match self.settable(names, vr, before_init) {
+            Err(e) => e,
+            Ok(var) => Self::wrong_type(names, var, true),
+        }
     }
 
     /// Reads Real variables; outputs come from the coach brought up to date.
@@ -278,14 +343,31 @@ impl Model {
         vrs: &[u32],
         out: &mut [f64],
     ) -> Result<(), FmiError> {
+        // the usual read (a master fetching the simulator outputs it connects): one byte
+        // per value reference to check, then the values straight from the coach's
+        // output vector
+        let slots = &self.sim_slot;
+        if !vrs.is_empty()
+            && vrs
+                .iter()
+                .all(|vr| slots.get(*vr as usize).is_some_and(|k| *k != NOT_SIM))
+        {
+            let y = self.coach.outputs()?;
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                *o = y[slots[*vr as usize] as usize];
+            }
+            return Ok(());
+        }
         let (mut any_output, mut any_derivative) = (false, false);
         for vr in vrs {
-            let var = self.variable(names, *vr)?;
-            if var.var_type != VarType::Real {
-                return Err(Self::wrong_type(names, var, false));
+            match self.access.get(*vr as usize) {
+                None | Some(Access::Integer) => return Err(self.unreadable_real(names, *vr)),
+                Some(Access::SimOutput(_) | Access::Output(_)) => any_output = true,
+                Some(Access::Derivative(_)) => any_derivative = true,
+                Some(
+                    Access::Parameter { .. } | Access::Input(_) | Access::Time | Access::State(_),
+                ) => {}
             }
-            any_output |= var.causality == Causality::Output;
-            any_derivative |= matches!(var.binding, Binding::Derivative(_));
         }
         let y = if any_output {
             *self.coach.outputs()?
@@ -302,21 +384,28 @@ impl Model {
                 }
             }
         }
-        let (table, slots) = (&self.table, &self.output_slots);
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let vr = *vr as usize;
-            *o = match (slots[vr], table[vr].binding) {
-                (Some(k), _) => y[k as usize],
-                (None, Binding::Parameter(p)) => self.coach.parameter(p),
-                (None, Binding::Input(i)) => self.coach.input(i),
-                (None, Binding::Output(q)) => self.coach.observed(q),
-                (None, Binding::Time) => self.coach.time_s(),
-                (None, Binding::State(s)) => self.coach.continuous_state(s),
-                (None, Binding::Derivative(s)) => dx[s.index()],
-                (None, Binding::Integer(_)) => unreachable!("checked above: a Real"),
+            *o = match self.access[*vr as usize] {
+                Access::SimOutput(k) => y[k as usize],
+                Access::Parameter { parameter, .. } => self.coach.parameter(parameter),
+                Access::Input(i) => self.coach.input(i),
+                Access::Output(q) => self.coach.observed(q),
+                Access::Time => self.coach.time_s(),
+                Access::State(s) => self.coach.continuous_state(s),
+                Access::Derivative(s) => dx[s.index()],
+                Access::Integer => unreachable!("checked above: a Real"),
             };
         }
         Ok(())
+    }
+
+    /// Why `vr` cannot be read as a Real: unknown, or another base type.
+    #[cold]
+    fn unreadable_real(&self, names: &Names, vr: u32) -> FmiError {
+        match self.variable(names, vr) {
+            Err(e) => e,
+            Ok(var) => Self::wrong_type(names, var, false),
+        }
     }
 
     /// Sets integer-valued parameters (`track.source`, `track.seed`) of the base types in
