@@ -90,10 +90,14 @@ pub(crate) trait Guarded {
     type Function: Copy;
     /// The C name of `f`, for log lines.
     fn c_name(f: Self::Function) -> String;
-    /// Logs the call, when the layer logs calls.
+    /// Whether the layer logs calls now (looked at on every call, inline).
+    fn logs_calls(&self) -> bool;
+    /// Logs the call (only called when [`Self::logs_calls`]).
     fn log_call(&self, f: Self::Function);
-    /// Why `f` may not be called now (the state machine), if it may not.
-    fn refusal(&self, f: Self::Function) -> Option<String>;
+    /// Whether the state machine allows `f` now (a table lookup, inline on every call).
+    fn allowed(&self, f: Self::Function) -> bool;
+    /// Why `f` may not be called now (only called when it is not [`Self::allowed`]).
+    fn refusal(&self, f: Self::Function) -> String;
     /// A refused or failed call: logs `message` as an error and enters the Error state
     /// (Fatal stays Fatal).
     fn fail(&mut self, message: &str);
@@ -109,9 +113,13 @@ pub(crate) fn dispatch<G: Guarded>(
     f: G::Function,
     body: impl FnOnce(&mut G) -> Result<c_int, FmiError>,
 ) -> c_int {
-    inst.log_call(f);
-    if let Some(why) = inst.refusal(f) {
-        inst.fail(&why);
+    // the two checks every call makes stay inline; what they lead to (a log line, a
+    // refusal's message) is built out of line, only when needed
+    if inst.logs_calls() {
+        log_call(inst, f);
+    }
+    if !inst.allowed(f) {
+        refuse(inst, f);
         return ERROR;
     }
     match guarded(|| body(&mut *inst)) {
@@ -125,6 +133,19 @@ pub(crate) fn dispatch<G: Guarded>(
             FATAL
         }
     }
+}
+
+#[cold]
+#[inline(never)]
+fn log_call<G: Guarded>(inst: &G, f: G::Function) {
+    inst.log_call(f);
+}
+
+#[cold]
+#[inline(never)]
+fn refuse<G: Guarded>(inst: &mut G, f: G::Function) {
+    let why = inst.refusal(f);
+    inst.fail(&why);
 }
 
 /// A saved FMU state: the encoded bytes (pointer-free by construction) and the magic of

@@ -184,15 +184,20 @@ impl Guarded for Component {
         f.c_name()
     }
 
-    fn log_call(&self, f: Function) {
-        if self.categories[LOG_CALLS] {
-            self.log(OK, LOG_CALLS, &f.c_name());
-        }
+    fn logs_calls(&self) -> bool {
+        self.categories[LOG_CALLS]
     }
 
-    fn refusal(&self, f: Function) -> Option<String> {
-        (!f.allowed_in(self.interface, self.machine))
-            .then(|| format!("{} is not allowed in state {:?}", f.c_name(), self.machine))
+    fn log_call(&self, f: Function) {
+        self.log(OK, LOG_CALLS, &f.c_name());
+    }
+
+    fn allowed(&self, f: Function) -> bool {
+        f.allowed_in(self.interface, self.machine)
+    }
+
+    fn refusal(&self, f: Function) -> String {
+        format!("{} is not allowed in state {:?}", f.c_name(), self.machine)
     }
 
     fn fail(&mut self, message: &str) {

@@ -166,18 +166,24 @@ impl Guarded for Instance {
         f.c_name()
     }
 
+    fn logs_calls(&self) -> bool {
+        self.categories[LOG_CALLS]
+    }
+
     fn log_call(&self, f: Function) {
-        if self.categories[LOG_CALLS] {
-            self.log(OK, LOG_CALLS, &f.c_name());
-        }
+        self.log(OK, LOG_CALLS, &f.c_name());
+    }
+
+    fn allowed(&self, f: Function) -> bool {
+        f.allowed_in(self.machine)
     }
 
     /// A function railride does not offer is refused with its reason.
-    fn refusal(&self, f: Function) -> Option<String> {
-        (!f.allowed_in(self.machine)).then(|| match f.unsupported() {
+    fn refusal(&self, f: Function) -> String {
+        match f.unsupported() {
             Some(why) => format!("{}: {why}", f.c_name()),
             None => format!("{} is not allowed in state {:?}", f.c_name(), self.machine),
-        })
+        }
     }
 
     fn fail(&mut self, message: &str) {
