@@ -24,8 +24,9 @@
 //! # Ok::<(), railride::Error>(())
 //! ```
 #![deny(missing_docs)]
-// The C ABIs (fmi2::abi, fmi3::abi and their shared helpers in c_abi) are the only
-// places allowed to use `unsafe`.
+// The C ABIs (fmi2::abi, fmi3::abi and their shared helpers in c_abi) and the step
+// kernel's run-time instruction-set dispatch (sim::kernel: calls of #[target_feature]
+// functions after detection) are the only places allowed to use `unsafe`.
 #![deny(unsafe_code)]
 
 // The C-ABI helpers both FMI layers share: the one panic guard, handles, pointer checks.
