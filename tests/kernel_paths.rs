@@ -277,13 +277,21 @@ fn the_wide_paths_use_wide_registers_and_no_fused_multiply_add() {
     if !cfg!(all(target_arch = "x86_64", target_os = "linux")) {
         return;
     }
+    if cfg!(debug_assertions) {
+        // the fast tier's build (opt-level 1) does not vectorise: the registers are the
+        // release build's to check (`cargo test --release --test kernel_paths`)
+        println!("not an optimised build: disassembly not checked");
+        return;
+    }
+    // the cdylib beside this test binary (target/<profile>/deps), else the one cargo
+    // copies up to target/<profile>
     let exe = std::env::current_exe().unwrap();
-    let lib = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("librailride.so");
+    let deps = exe.parent().unwrap();
+    let lib = [deps, deps.parent().unwrap()]
+        .map(|d| d.join("librailride.so"))
+        .into_iter()
+        .find(|p| p.exists())
+        .unwrap_or_else(|| panic!("no librailride.so in {} or above", deps.display()));
     let out = std::process::Command::new("objdump")
         .args(["-d", "-C", "--no-show-raw-insn"])
         .arg(&lib)
