@@ -128,7 +128,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     unsafe {
         with_component(c, Function::DeSerializeFMUstate, |comp| {
             let src = slice(serialized_state, size, "serializedState")?;
-            let bytes: Vec<u8> = src.iter().map(|b| *b as u8).collect();
+            // c_char is i8 on x86_64 and u8 on aarch64: its byte either way, no cast lint.
+            let bytes: Vec<u8> = src.iter().map(|b| b.to_ne_bytes()[0]).collect();
             let (_, _, interface) = decode_state(&bytes)?;
             same_interface(interface, comp.interface)?;
             store_state(
