@@ -1,0 +1,93 @@
+//! `railride study` on its defaults measured as a process, as a user runs it: spawn the
+//! binary N times, print the median, quartiles and best wall time, and the load average
+//! before and after (the machine is shared; a median under load is an upper bound).
+//!
+//! ```sh
+//! cargo bench --bench study_process                        # 21 runs of this build
+//! cargo bench --bench study_process -- --runs 41 --also /tmp/railride-before
+//! ```
+//!
+//! `--also BINARY` measures another build of `railride` in the same run, interleaved run
+//! by run with this one, so that a before/after comparison sees the same load. Each run
+//! writes into its own scratch directory (all 7 files: CSV, SVG, flushed and renamed, as
+//! the command does); `railride --version` is timed as well, the floor of process start.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+fn run_once(binary: &Path, args: &[&str]) -> f64 {
+    let t = Instant::now();
+    let status = Command::new(binary)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .expect("the binary runs");
+    let elapsed = t.elapsed().as_secs_f64();
+    assert!(status.success(), "{} {args:?} failed", binary.display());
+    elapsed
+}
+
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into())
+}
+
+fn report(name: &str, times: &mut [f64]) {
+    times.sort_by(f64::total_cmp);
+    let n = times.len();
+    println!(
+        "{name:<40} median {:>7.1} ms   quartiles {:>7.1} - {:>7.1} ms   best {:>7.1} ms   ({n} runs)",
+        times[n / 2] * 1e3,
+        times[n / 4] * 1e3,
+        times[3 * n / 4] * 1e3,
+        times[0] * 1e3,
+    );
+}
+
+fn main() {
+    let mut runs = 21;
+    let mut binaries: Vec<(String, PathBuf)> = vec![(
+        "railride study (this build)".into(),
+        PathBuf::from(env!("CARGO_BIN_EXE_railride")),
+    )];
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--runs" => runs = args.next().and_then(|v| v.parse().ok()).expect("--runs N"),
+            "--also" => {
+                let path = PathBuf::from(args.next().expect("--also BINARY"));
+                binaries.push((format!("railride study ({})", path.display()), path));
+            }
+            _ => {} // cargo bench passes --bench
+        }
+    }
+    let scratch = std::env::temp_dir().join(format!("railride-process-{}", std::process::id()));
+    println!("load average before: {}", load_average());
+    let mut study_times = vec![Vec::with_capacity(runs); binaries.len()];
+    let mut start_times = vec![Vec::with_capacity(runs); binaries.len()];
+    for (b, (_, binary)) in binaries.iter().enumerate() {
+        // warm-up: page cache, output directory
+        let out = scratch.join(format!("b{b}"));
+        run_once(
+            binary,
+            &["study", "--out", out.to_str().expect("utf-8 path")],
+        );
+    }
+    for _ in 0..runs {
+        for (b, (_, binary)) in binaries.iter().enumerate() {
+            let out = scratch.join(format!("b{b}"));
+            let out = out.to_str().expect("utf-8 path");
+            study_times[b].push(run_once(binary, &["study", "--out", out]));
+            start_times[b].push(run_once(binary, &["--version"]));
+        }
+    }
+    for (b, (name, _)) in binaries.iter().enumerate() {
+        report(name, &mut study_times[b]);
+        report("  railride --version (process start)", &mut start_times[b]);
+    }
+    println!("load average after: {}", load_average());
+    let _ = std::fs::remove_dir_all(&scratch);
+}
