@@ -14,7 +14,7 @@
 //! pairs turns a whole speed x damping grid into one matrix product
 //! (see [`ComfortModel::sweep_variances`]).
 
-use nalgebra::{DMatrix, SMatrix};
+use nalgebra::SMatrix;
 use rayon::prelude::*;
 
 use crate::error::{Error, Range};
@@ -22,112 +22,21 @@ use crate::filters::{C64, w_ab};
 use crate::frf::{axle_offsets_m, displacement_response, dynamic_stiffness, track_forcing};
 use crate::model::matrices::{N_AXLES, N_DOF, Vehicle};
 use crate::model::points::Point;
-use crate::quadrature::gauss_legendre_8;
 use crate::track::TrackSpectrum;
+
+mod frequency_grid;
+mod slice;
+mod sweep;
+
+pub use frequency_grid::FrequencyGrid;
+pub use slice::SpeedSlice;
+pub use sweep::SpeedBasis;
 
 /// N_MV = 6 Phi^-1(0.95) sigma from the standard deviation of the weighted acceleration
 /// [m/s^2]: for a Gaussian a_w, the frequency domain's N_MV is the time domain's N_gauss
 /// (one formula, [`crate::ride::en12299::n_gauss_of_rms`]).
 pub fn n_mv_from_sigma(sigma_m_per_s2: f64) -> f64 {
     crate::ride::en12299::n_gauss_of_rms(sigma_m_per_s2)
-}
-
-/// Composite 8-point Gauss-Legendre rule on [0, omega_max].
-#[derive(Debug, Clone, PartialEq)]
-pub struct FrequencyGrid {
-    /// Panel boundaries [rad/s], increasing.
-    pub breaks: Vec<f64>,
-    /// Quadrature nodes [rad/s].
-    pub nodes: Vec<f64>,
-    /// Quadrature weights [rad/s].
-    pub weights: Vec<f64>,
-}
-
-impl FrequencyGrid {
-    /// Gauss-Legendre nodes on the panels between consecutive `breaks`.
-    pub fn from_breaks(breaks: Vec<f64>) -> Self {
-        let (x, w) = gauss_legendre_8();
-        let mut nodes = Vec::with_capacity(8 * breaks.len());
-        let mut weights = Vec::with_capacity(8 * breaks.len());
-        for pair in breaks.windows(2) {
-            let (mid, half) = (0.5 * (pair[0] + pair[1]), 0.5 * (pair[1] - pair[0]));
-            for k in 0..8 {
-                nodes.push(mid + half * x[k]);
-                weights.push(half * w[k]);
-            }
-        }
-        Self {
-            breaks,
-            nodes,
-            weights,
-        }
-    }
-
-    /// The grid used by the study: 8-point Gauss-Legendre panels of
-    /// - 0.8 rad/s up to 20 rad/s, where the lightly damped carbody bounce and pitch
-    ///   peaks sit (half-width zeta omega about 0.4 rad/s at zeta_c = 0.05);
-    /// - 2.5 rad/s up to 100 rad/s: bending (8 Hz, 1.5 % damped), the bogie modes, and
-    ///   the axle-spacing phase, whose period in omega is 2 pi V / (2 a_c + 2 a_b), about
-    ///   4 rad/s at 50 km/h;
-    /// - 16 rad/s up to 2 pi 100 Hz, where W_a cuts off and the integrand has fallen
-    ///   by orders of magnitude.
-    ///
-    /// 720 nodes. On the study grid (50-300 km/h, zeta_c 0.05-0.40) sigma_w agrees with
-    /// [`Self::refined`]`(4)` to about 1e-6 relative and with an upper limit of 300 Hz
-    /// to about 1e-7 (both are tests).
-    pub fn standard() -> Self {
-        Self::with_panel_widths([0.8, 2.5, 16.0])
-    }
-
-    /// Panels of the given widths [rad/s] on [0, 20], [20, 100] and [100, 2 pi 100 Hz].
-    pub fn with_panel_widths(widths_rad_per_s: [f64; 3]) -> Self {
-        let mut breaks = Vec::new();
-        let mut push_range = |from: f64, to: f64, step: f64| {
-            let n = ((to - from) / step).round() as usize;
-            for i in 0..n {
-                breaks.push(from + (to - from) * i as f64 / n as f64);
-            }
-        };
-        let f_max = 2.0 * std::f64::consts::PI * 100.0;
-        push_range(0.0, 20.0, widths_rad_per_s[0]);
-        push_range(20.0, 100.0, widths_rad_per_s[1]);
-        push_range(100.0, f_max, widths_rad_per_s[2]);
-        breaks.push(f_max);
-        Self::from_breaks(breaks)
-    }
-
-    /// The same rule with every panel split into `factor` equal panels.
-    pub fn refined(&self, factor: usize) -> Self {
-        let mut breaks = Vec::with_capacity(self.breaks.len() * factor);
-        for pair in self.breaks.windows(2) {
-            for k in 0..factor {
-                breaks.push(pair[0] + (pair[1] - pair[0]) * k as f64 / factor as f64);
-            }
-        }
-        breaks.push(*self.breaks.last().expect("a grid has panels"));
-        Self::from_breaks(breaks)
-    }
-
-    /// The same rule extended with panels of width `step` up to `omega_max`.
-    pub fn extended(&self, omega_max: f64, step: f64) -> Self {
-        let mut breaks = self.breaks.clone();
-        let last = *breaks.last().expect("a grid has panels");
-        let n = ((omega_max - last) / step).ceil().max(1.0) as usize;
-        for k in 1..=n {
-            breaks.push(last + (omega_max - last) * k as f64 / n as f64);
-        }
-        Self::from_breaks(breaks)
-    }
-
-    /// Number of nodes.
-    pub fn len(&self) -> usize {
-        self.nodes.len()
-    }
-
-    /// True for a grid without nodes.
-    pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
-    }
 }
 
 /// Whether the acceleration is weighted with W_ab (comfort) or not (raw acceleration).
@@ -434,222 +343,6 @@ impl ComfortModel {
         let (var, square) = (var / std::f64::consts::PI, square / std::f64::consts::PI);
         (2.0 * square / duration_s).sqrt() / (2.0 * var)
     }
-
-    /// N_MV at one point for one speed, as a function of the damping ratio: the inner
-    /// loop of the optimum search, with the speed-dependent parts computed once.
-    pub fn at_speed(&self, speed_m_per_s: f64, spectrum: &TrackSpectrum) -> SpeedSlice<'_> {
-        let measure = self.measure(speed_m_per_s, spectrum);
-        let phases = self.phases(speed_m_per_s);
-        let nodes = self
-            .nodes
-            .iter()
-            .zip(measure)
-            .zip(phases)
-            .map(|((node, g), e)| {
-                let sum = |row: &[C64; N_AXLES]| (0..N_AXLES).map(|j| row[j] * e[j]).sum::<C64>();
-                let (ly, t) = (node.ly.each_ref().map(sum), node.t.each_ref().map(sum));
-                let s = node.s;
-                SliceNode {
-                    omega: node.omega,
-                    weighted_measure: g * node.wab.norm_sqr(),
-                    trace: s[0][0] + s[1][1],
-                    det: s[0][0] * s[1][1] - s[0][1] * s[1][0],
-                    a: ly,
-                    alpha: node.lw.map(|lw| lw[0] * t[0] + lw[1] * t[1]),
-                    beta: node.lw.map(|lw| {
-                        (lw[0] * s[1][1] - lw[1] * s[1][0]) * t[0]
-                            + (lw[1] * s[0][0] - lw[0] * s[0][1]) * t[1]
-                    }),
-                }
-            })
-            .collect();
-        SpeedSlice { model: self, nodes }
-    }
-
-    /// The speed-dependent half of a sweep: track density times the cosine and sine of
-    /// each axle pair's phase difference, at every node, for each speed.
-    pub fn speed_basis(&self, speeds_m_per_s: &[f64], spectrum: &TrackSpectrum) -> SpeedBasis {
-        let classes = pair_classes(&self.offsets_m);
-        let n_feat = 1 + 2 * classes.len();
-        let rows = self.nodes.len() * n_feat;
-        let mut basis = DMatrix::<f64>::zeros(rows, speeds_m_per_s.len());
-        basis
-            .as_mut_slice()
-            .par_chunks_mut(rows)
-            .zip(speeds_m_per_s.par_iter())
-            .for_each(|(col, &v)| {
-                for (n, node) in self.nodes.iter().enumerate() {
-                    let g = node.weight * spectrum.temporal(node.omega, v) / std::f64::consts::PI;
-                    let out = &mut col[n * n_feat..(n + 1) * n_feat];
-                    out[0] = g;
-                    for (c, class) in classes.iter().enumerate() {
-                        let (sin, cos) = (node.omega * class.offset_difference_m / v).sin_cos();
-                        out[1 + 2 * c] = g * cos;
-                        out[2 + 2 * c] = g * sin;
-                    }
-                }
-            });
-        SpeedBasis {
-            classes,
-            n_feat,
-            basis,
-        }
-    }
-
-    /// sigma^2 of the weighted acceleration for every speed of `basis` x damping ratio x
-    /// point, as `[speed][zeta][point]`, by one matrix product (module docs).
-    pub fn variances_on(&self, basis: &SpeedBasis, zetas: &[f64]) -> Vec<Vec<[f64; 3]>> {
-        let (classes, n_feat) = (&basis.classes, basis.n_feat);
-        let rows = self.nodes.len() * n_feat;
-        // Damping features: per node, sum |h_j|^2 and the pair products of each class,
-        // stored transposed ([zeta, point] x features) for the product below.
-        let n_out = 3 * zetas.len();
-        let mut features_t = DMatrix::<f64>::zeros(n_out, rows);
-        let per_zeta: Vec<Vec<f64>> = zetas
-            .par_iter()
-            .map(|&zeta| {
-                let delta = self.damping_delta(zeta);
-                let mut cols = vec![0.0; 3 * rows];
-                for (n, node) in self.nodes.iter().enumerate() {
-                    let h = node_response(node, delta, Weighting::Wab);
-                    for p in 0..3 {
-                        let out = &mut cols[p * rows + n * n_feat..p * rows + (n + 1) * n_feat];
-                        out[0] = h[p].iter().map(|z| z.norm_sqr()).sum();
-                        for (c, class) in classes.iter().enumerate() {
-                            let q: C64 = class
-                                .pairs
-                                .iter()
-                                .map(|&(j, k)| h[p][j] * h[p][k].conj())
-                                .sum();
-                            out[1 + 2 * c] = 2.0 * q.re;
-                            out[2 + 2 * c] = -2.0 * q.im;
-                        }
-                    }
-                }
-                cols
-            })
-            .collect();
-        for (z, cols) in per_zeta.iter().enumerate() {
-            for p in 0..3 {
-                for (r, v) in cols[p * rows..(p + 1) * rows].iter().enumerate() {
-                    features_t[(3 * z + p, r)] = *v;
-                }
-            }
-        }
-        // variances^T ([zeta, point] x speeds) = features^T basis in nalgebra's blocked
-        // kernel (a transposed product would fall back to dot products); two halves of
-        // the speeds in parallel, since the kernel itself is single-threaded.
-        let n_speeds = basis.basis.ncols();
-        let half = n_speeds.div_ceil(2);
-        let (left, right) = rayon::join(
-            || &features_t * basis.basis.columns(0, half),
-            || &features_t * basis.basis.columns(half, n_speeds - half),
-        );
-        (0..n_speeds)
-            .map(|i| {
-                let (m, c) = if i < half {
-                    (&left, i)
-                } else {
-                    (&right, i - half)
-                };
-                (0..zetas.len())
-                    .map(|z| std::array::from_fn(|p| m[(3 * z + p, c)]))
-                    .collect()
-            })
-            .collect()
-    }
-
-    /// sigma^2 of the weighted acceleration for every speed x damping ratio x point, as
-    /// `[speed][zeta][point]`.
-    pub fn sweep_variances(
-        &self,
-        speeds_m_per_s: &[f64],
-        zetas: &[f64],
-        spectrum: &TrackSpectrum,
-    ) -> Vec<Vec<[f64; 3]>> {
-        self.variances_on(&self.speed_basis(speeds_m_per_s, spectrum), zetas)
-    }
-}
-
-/// The speed-dependent factors of a sweep, reusable for any damping ratios
-/// ([`ComfortModel::speed_basis`]).
-#[derive(Debug, Clone)]
-pub struct SpeedBasis {
-    classes: Vec<PairClass>,
-    n_feat: usize,
-    basis: DMatrix<f64>,
-}
-
-/// [`ComfortModel`] with one speed fixed.
-#[derive(Debug, Clone)]
-pub struct SpeedSlice<'a> {
-    model: &'a ComfortModel,
-    nodes: Vec<SliceNode>,
-}
-
-/// A node's speed-dependent factors. With D = i omega delta the Woodbury correction
-/// summed over the axles is a rational function of D,
-/// h = a - D (alpha + D beta) / (1 + D tr S + D^2 det S),
-/// so a damping evaluation costs a handful of flops per node.
-#[derive(Debug, Clone)]
-struct SliceNode {
-    omega: f64,
-    /// Quadrature weight x G(omega) / pi x |W_ab|^2.
-    weighted_measure: f64,
-    trace: C64,
-    det: C64,
-    /// sum_j ly[p][j] e_j per point: the response at the reference damping.
-    a: [C64; 3],
-    /// lw_p . t per point.
-    alpha: [C64; 3],
-    /// lw_p adj(S) t per point.
-    beta: [C64; 3],
-}
-
-impl SpeedSlice<'_> {
-    /// N_MV at `point` for damping ratio zeta_c.
-    pub fn n_mv(&self, zeta_c: f64, point: Point) -> f64 {
-        let p = point as usize;
-        let delta = self.model.damping_delta(zeta_c);
-        let var: f64 = self
-            .nodes
-            .iter()
-            .map(|n| {
-                let d = C64::new(0.0, n.omega * delta);
-                let h =
-                    n.a[p] - d * (n.alpha[p] + d * n.beta[p]) / (1.0 + d * (n.trace + d * n.det));
-                n.weighted_measure * h.norm_sqr()
-            })
-            .sum();
-        n_mv_from_sigma(var.sqrt())
-    }
-}
-
-/// Axle pairs (j < k) grouped by their offset difference d_j - d_k.
-#[derive(Debug, Clone)]
-struct PairClass {
-    offset_difference_m: f64,
-    pairs: Vec<(usize, usize)>,
-}
-
-fn pair_classes(offsets_m: &[f64; N_AXLES]) -> Vec<PairClass> {
-    let mut classes: Vec<PairClass> = Vec::new();
-    for j in 0..N_AXLES {
-        for k in j + 1..N_AXLES {
-            let diff = offsets_m[j] - offsets_m[k];
-            match classes
-                .iter_mut()
-                .find(|c| (c.offset_difference_m - diff).abs() < 1e-9)
-            {
-                Some(c) => c.pairs.push((j, k)),
-                None => classes.push(PairClass {
-                    offset_difference_m: diff,
-                    pairs: vec![(j, k)],
-                }),
-            }
-        }
-    }
-    classes
 }
 
 /// M2 = D (I + D S)^-1 with D = i omega delta.
