@@ -15,7 +15,7 @@ use std::hint::black_box;
 use std::path::Path;
 use std::time::Instant;
 
-use railride::comfort::{ComfortModel, SpeedBasis, n_mv_from_sigma};
+use railride::comfort::{ComfortModel, SpeedBasis, SpeedColumns, n_mv_from_sigma};
 use railride::optimize::brent_minimize_with_ends;
 use railride::report::{self, StagedOutput, figures, tables};
 use railride::study::{self, StudyConfig, StudyResult, ZETA_TOLERANCE};
@@ -114,10 +114,17 @@ fn stage_optimum(model: &ComfortModel, n_mv: &[Vec<[f64; 3]>], i: &Inputs) -> us
     evaluations
 }
 
+/// The compromise range's columns of the speed basis, laid out for the compromise search.
+#[inline(never)]
+fn stage_compromise_columns<'a>(model: &'a ComfortModel, basis: &SpeedBasis) -> SpeedColumns<'a> {
+    let all: Vec<usize> = (0..251).collect();
+    model.speed_columns(basis, &all)
+}
+
 /// One evaluation of the compromise criteria's N_MV table at one damping ratio.
 #[inline(never)]
-fn stage_compromise_evaluation(model: &ComfortModel, basis: &SpeedBasis) {
-    black_box(model.variances_on(basis, &[0.16]));
+fn stage_compromise_evaluation(columns: &SpeedColumns<'_>) {
+    black_box(columns.variances(0.16));
 }
 
 /// The whole `study::run` (grid, optima and compromises on both cores).
@@ -206,7 +213,8 @@ fn main() {
         let n_mv = stage_grid(&model, &basis, &i);
         stage_slices(&model, &i);
         let evaluations = stage_optimum(&model, &n_mv, &i);
-        stage_compromise_evaluation(&model, &basis);
+        let columns = stage_compromise_columns(&model, &basis);
+        stage_compromise_evaluation(&columns);
         let r = stage_study_run(&model, &i);
         stage_comfort_csv(&r);
         stage_optimum_csv(&r);
@@ -246,8 +254,12 @@ fn main() {
         measure("slices + 753 Brent searches, serial", 10, || {
             stage_optimum(&model, &n_mv, &i)
         });
+        measure("compromise columns (251 speeds)", 20, || {
+            black_box(stage_compromise_columns(&model, &basis));
+        });
+        let columns = stage_compromise_columns(&model, &basis);
         measure("one compromise evaluation (251 speeds)", 20, || {
-            stage_compromise_evaluation(&model, &basis)
+            stage_compromise_evaluation(&columns)
         });
         measure("whole study::run", 10, || stage_study_run(&model, &i));
         let r = stage_study_run(&model, &i);

@@ -25,12 +25,14 @@ use crate::model::points::Point;
 use crate::track::TrackSpectrum;
 
 mod frequency_grid;
+#[cfg(test)]
+mod reference;
 mod slice;
 mod sweep;
 
 pub use frequency_grid::FrequencyGrid;
 pub use slice::SpeedSlice;
-pub use sweep::SpeedBasis;
+pub use sweep::{SpeedBasis, SpeedColumns};
 
 /// N_MV = 6 Phi^-1(0.95) sigma from the standard deviation of the weighted acceleration
 /// [m/s^2]: for a Gaussian a_w, the frequency domain's N_MV is the time domain's N_gauss
@@ -106,6 +108,7 @@ pub struct ComfortModel {
     nodes: Vec<Node>,
     c_reference: f64,
     offsets_m: [f64; N_AXLES],
+    slice_constants: slice::SliceConstants,
 }
 
 impl ComfortModel {
@@ -160,10 +163,11 @@ impl ComfortModel {
                     ],
                 }
             })
-            .collect();
+            .collect::<Vec<Node>>();
         Self {
             vehicle: vehicle.clone(),
             grid,
+            slice_constants: slice::SliceConstants::new(&nodes),
             nodes,
             c_reference,
             offsets_m: axle_offsets_m(vehicle),
@@ -173,6 +177,15 @@ impl ComfortModel {
     /// The model on the standard grid.
     pub fn standard(vehicle: &Vehicle) -> Self {
         Self::new(vehicle, FrequencyGrid::standard())
+    }
+
+    /// The same model with its third axle `shift_m` further ahead: axles that are not
+    /// symmetric about the centre, for tests of that path (`axle_offsets_m` places every
+    /// vehicle's axles symmetrically to the bit).
+    #[cfg(test)]
+    pub(crate) fn with_third_axle_shifted(mut self, shift_m: f64) -> Self {
+        self.offsets_m[2] += shift_m;
+        self
     }
 
     /// The vehicle.

@@ -3,10 +3,15 @@
 //! range.
 
 pub mod grid;
+#[cfg(test)]
+mod reference;
+
+use std::cell::RefCell;
+use std::rc::Rc;
 
 use rayon::prelude::*;
 
-use crate::comfort::{ComfortModel, n_mv_from_sigma};
+use crate::comfort::{ComfortModel, SpeedColumns, n_mv_from_sigma};
 use crate::error::{Error, Range};
 use crate::model::points::Point;
 use crate::optimize::brent_minimize_with_ends;
@@ -235,8 +240,11 @@ pub fn run(
     let speed_indices: Vec<usize> = (0..speeds.len())
         .filter(|&i| speeds_kmh[i] >= lo - 1e-9 && speeds_kmh[i] <= hi + 1e-9)
         .collect();
-    let range_speeds: Vec<f64> = speed_indices.iter().map(|&i| speeds[i]).collect();
-    let range_basis = model.speed_basis(&range_speeds, &spectrum);
+    let tables = CompromiseTables {
+        columns: model.speed_columns(&basis, &speed_indices),
+        evaluated: RefCell::new(Vec::new()),
+    };
+    let at = |zeta: f64| tables.at(zeta);
     let compromises = [Criterion::Minimax, Criterion::WeightedSum(config.weights)]
         .into_iter()
         .map(|criterion| {
@@ -249,20 +257,13 @@ pub fn run(
                     evaluate(&table)
                 })
                 .collect();
-            let at = |zeta: f64| -> Vec<[f64; 3]> {
-                model
-                    .variances_on(&range_basis, &[zeta])
-                    .into_iter()
-                    .map(|row| row[0].map(|s| n_mv_from_sigma(s.sqrt())))
-                    .collect()
-            };
             let (zeta, value) = refine_minimum(&zetas, &on_grid, |z| evaluate(&at(z)));
             Compromise {
                 criterion,
                 zeta,
                 value,
                 speed_indices: speed_indices.clone(),
-                n_mv: at(zeta),
+                n_mv: at(zeta).to_vec(),
             }
         })
         .collect();
@@ -274,6 +275,37 @@ pub fn run(
         optimum,
         compromises,
     })
+}
+
+/// N_MV over the compromise range at one damping ratio after another, from the range's
+/// columns of the grid's basis (a basis column depends only on its own speed). Every
+/// table evaluated is kept: both criteria start from the same grid bracket when their
+/// grid minima agree, and each ends on a damping ratio it has evaluated.
+struct CompromiseTables<'a> {
+    columns: SpeedColumns<'a>,
+    evaluated: RefCell<Vec<(f64, NmvTable)>>,
+}
+
+/// N_MV `[speed][point]`.
+type NmvTable = Rc<[[f64; 3]]>;
+
+impl CompromiseTables<'_> {
+    /// N_MV `[speed in range][point]` at damping ratio zeta_c.
+    fn at(&self, zeta_c: f64) -> NmvTable {
+        if let Some((_, table)) = self.evaluated.borrow().iter().find(|(z, _)| *z == zeta_c) {
+            return Rc::clone(table);
+        }
+        let table: NmvTable = self
+            .columns
+            .variances(zeta_c)
+            .into_iter()
+            .map(|v| v.map(|s| n_mv_from_sigma(s.sqrt())))
+            .collect();
+        self.evaluated
+            .borrow_mut()
+            .push((zeta_c, Rc::clone(&table)));
+        table
+    }
 }
 
 fn criterion_value(criterion: Criterion, table: &[[f64; 3]]) -> f64 {
