@@ -116,7 +116,10 @@ fn stage_optimum(model: &ComfortModel, n_mv: &[Vec<[f64; 3]>], i: &Inputs) -> us
 
 /// The compromise range's columns of the speed basis, laid out for the compromise search.
 #[inline(never)]
-fn stage_compromise_columns<'a>(model: &'a ComfortModel, basis: &SpeedBasis) -> SpeedColumns<'a> {
+fn stage_compromise_columns<'a>(
+    model: &'a ComfortModel,
+    basis: &'a SpeedBasis,
+) -> SpeedColumns<'a> {
     let all: Vec<usize> = (0..251).collect();
     model.speed_columns(basis, &all)
 }

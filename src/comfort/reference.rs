@@ -1,8 +1,13 @@
-//! The optimum search's slice as it was before it was vectorised (kept for tests only):
-//! the reference the new [`SpeedSlice`](super::SpeedSlice) and the study's CSV files are
-//! compared with to the bit.
+//! The optimum search's slice and the grid's matrix product as they were before they were
+//! vectorised (kept for tests only, as of commit 01d8e0d): the reference the new
+//! [`SpeedSlice`](super::SpeedSlice), the sweep and the study's CSV files are compared
+//! with to the bit.
 
-use super::{ComfortModel, n_mv_from_sigma};
+use nalgebra::DMatrix;
+use rayon::prelude::*;
+
+use super::sweep::SpeedBasis;
+use super::{ComfortModel, Weighting, n_mv_from_sigma, node_response};
 use crate::filters::C64;
 use crate::model::matrices::N_AXLES;
 use crate::model::points::Point;
@@ -58,6 +63,104 @@ impl ComfortModel {
             })
             .collect();
         ReferenceSlice { model: self, nodes }
+    }
+}
+
+impl ComfortModel {
+    pub(crate) fn reference_speed_basis(
+        &self,
+        speeds_m_per_s: &[f64],
+        spectrum: &TrackSpectrum,
+    ) -> SpeedBasis {
+        let classes = super::sweep::pair_classes(&self.offsets_m);
+        let n_feat = 1 + 2 * classes.len();
+        let rows = self.nodes.len() * n_feat;
+        let mut basis = DMatrix::<f64>::zeros(rows, speeds_m_per_s.len());
+        basis
+            .as_mut_slice()
+            .par_chunks_mut(rows)
+            .zip(speeds_m_per_s.par_iter())
+            .for_each(|(col, &v)| {
+                for (n, node) in self.nodes.iter().enumerate() {
+                    let g = node.weight * spectrum.temporal(node.omega, v) / std::f64::consts::PI;
+                    let out = &mut col[n * n_feat..(n + 1) * n_feat];
+                    out[0] = g;
+                    for (c, class) in classes.iter().enumerate() {
+                        let (sin, cos) = (node.omega * class.offset_difference_m / v).sin_cos();
+                        out[1 + 2 * c] = g * cos;
+                        out[2 + 2 * c] = g * sin;
+                    }
+                }
+            });
+        SpeedBasis {
+            classes,
+            n_feat,
+            basis,
+        }
+    }
+    pub(crate) fn reference_variances_on(
+        &self,
+        basis: &SpeedBasis,
+        zetas: &[f64],
+    ) -> Vec<Vec<[f64; 3]>> {
+        let (classes, n_feat) = (&basis.classes, basis.n_feat);
+        let rows = self.nodes.len() * n_feat;
+        // Damping features: per node, sum |h_j|^2 and the pair products of each class,
+        // stored transposed ([zeta, point] x features) for the product below.
+        let n_out = 3 * zetas.len();
+        let mut features_t = DMatrix::<f64>::zeros(n_out, rows);
+        let per_zeta: Vec<Vec<f64>> = zetas
+            .par_iter()
+            .map(|&zeta| {
+                let delta = self.damping_delta(zeta);
+                let mut cols = vec![0.0; 3 * rows];
+                for (n, node) in self.nodes.iter().enumerate() {
+                    let h = node_response(node, delta, Weighting::Wab);
+                    for p in 0..3 {
+                        let out = &mut cols[p * rows + n * n_feat..p * rows + (n + 1) * n_feat];
+                        out[0] = h[p].iter().map(|z| z.norm_sqr()).sum();
+                        for (c, class) in classes.iter().enumerate() {
+                            let q: C64 = class
+                                .pairs
+                                .iter()
+                                .map(|&(j, k)| h[p][j] * h[p][k].conj())
+                                .sum();
+                            out[1 + 2 * c] = 2.0 * q.re;
+                            out[2 + 2 * c] = -2.0 * q.im;
+                        }
+                    }
+                }
+                cols
+            })
+            .collect();
+        for (z, cols) in per_zeta.iter().enumerate() {
+            for p in 0..3 {
+                for (r, v) in cols[p * rows..(p + 1) * rows].iter().enumerate() {
+                    features_t[(3 * z + p, r)] = *v;
+                }
+            }
+        }
+        // variances^T ([zeta, point] x speeds) = features^T basis in nalgebra's blocked
+        // kernel (a transposed product would fall back to dot products); two halves of
+        // the speeds in parallel, since the kernel itself is single-threaded.
+        let n_speeds = basis.basis.ncols();
+        let half = n_speeds.div_ceil(2);
+        let (left, right) = rayon::join(
+            || &features_t * basis.basis.columns(0, half),
+            || &features_t * basis.basis.columns(half, n_speeds - half),
+        );
+        (0..n_speeds)
+            .map(|i| {
+                let (m, c) = if i < half {
+                    (&left, i)
+                } else {
+                    (&right, i - half)
+                };
+                (0..zetas.len())
+                    .map(|z| std::array::from_fn(|p| m[(3 * z + p, c)]))
+                    .collect()
+            })
+            .collect()
     }
 }
 

@@ -10,7 +10,7 @@
 use nalgebra::DMatrix;
 use rayon::prelude::*;
 
-use super::{ComfortModel, Weighting, node_response};
+use super::{ComfortModel, Node, Weighting, node_response};
 use crate::filters::C64;
 use crate::model::matrices::N_AXLES;
 use crate::track::TrackSpectrum;
@@ -23,20 +23,9 @@ impl ComfortModel {
         let delta = self.damping_delta(zeta_c);
         let mut cols = vec![0.0; 3 * rows];
         for (n, node) in self.nodes.iter().enumerate() {
-            let h = node_response(node, delta, Weighting::Wab);
-            for p in 0..3 {
-                let out = &mut cols[p * rows + n * n_feat..p * rows + (n + 1) * n_feat];
-                out[0] = h[p].iter().map(|z| z.norm_sqr()).sum();
-                for (c, class) in classes.iter().enumerate() {
-                    let q: C64 = class
-                        .pairs
-                        .iter()
-                        .map(|&(j, k)| h[p][j] * h[p][k].conj())
-                        .sum();
-                    out[1 + 2 * c] = 2.0 * q.re;
-                    out[2 + 2 * c] = -2.0 * q.im;
-                }
-            }
+            node_features(node, classes, delta, |p, f, v| {
+                cols[p * rows + n * n_feat + f] = v
+            });
         }
         cols
     }
@@ -57,10 +46,11 @@ impl ComfortModel {
                     let g = node.weight * spectrum.temporal(node.omega, v) / std::f64::consts::PI;
                     let out = &mut col[n * n_feat..(n + 1) * n_feat];
                     out[0] = g;
-                    for (c, class) in classes.iter().enumerate() {
+                    // one chunk per class, so that nothing lies between the sine and
+                    // the cosine of an angle and both come from one sincos call
+                    for (pair, class) in out[1..].chunks_exact_mut(2).zip(&classes) {
                         let (sin, cos) = (node.omega * class.offset_difference_m / v).sin_cos();
-                        out[1 + 2 * c] = g * cos;
-                        out[2 + 2 * c] = g * sin;
+                        pair.copy_from_slice(&[g * cos, g * sin]);
                     }
                 }
             });
@@ -77,20 +67,22 @@ impl ComfortModel {
         let (classes, n_feat) = (&basis.classes, basis.n_feat);
         let rows = self.nodes.len() * n_feat;
         // Damping features: per node, sum |h_j|^2 and the pair products of each class,
-        // stored transposed ([zeta, point] x features) for the product below.
+        // stored transposed ([zeta, point] x features) for the product below; a node's
+        // columns are contiguous, so the nodes are filled in parallel.
         let n_out = 3 * zetas.len();
+        let deltas: Vec<f64> = zetas.iter().map(|&z| self.damping_delta(z)).collect();
         let mut features_t = DMatrix::<f64>::zeros(n_out, rows);
-        let per_zeta: Vec<Vec<f64>> = zetas
-            .par_iter()
-            .map(|&zeta| self.damping_features(classes, n_feat, zeta))
-            .collect();
-        for (z, cols) in per_zeta.iter().enumerate() {
-            for p in 0..3 {
-                for (r, v) in cols[p * rows..(p + 1) * rows].iter().enumerate() {
-                    features_t[(3 * z + p, r)] = *v;
+        features_t
+            .as_mut_slice()
+            .par_chunks_mut(n_feat * n_out)
+            .zip(self.nodes.par_iter())
+            .for_each(|(block, node)| {
+                for (z, &delta) in deltas.iter().enumerate() {
+                    node_features(node, classes, delta, |p, f, v| {
+                        block[f * n_out + 3 * z + p] = v;
+                    });
                 }
-            }
-        }
+            });
         // variances^T ([zeta, point] x speeds) = features^T basis in nalgebra's blocked
         // kernel (a transposed product would fall back to dot products); two halves of
         // the speeds in parallel, since the kernel itself is single-threaded.
@@ -130,19 +122,19 @@ impl ComfortModel {
 /// ([`ComfortModel::speed_basis`]).
 #[derive(Debug, Clone)]
 pub struct SpeedBasis {
-    classes: Vec<PairClass>,
-    n_feat: usize,
-    basis: DMatrix<f64>,
+    pub(super) classes: Vec<PairClass>,
+    pub(super) n_feat: usize,
+    pub(super) basis: DMatrix<f64>,
 }
 
 /// Axle pairs (j < k) grouped by their offset difference d_j - d_k.
 #[derive(Debug, Clone)]
-struct PairClass {
-    offset_difference_m: f64,
-    pairs: Vec<(usize, usize)>,
+pub(super) struct PairClass {
+    pub(super) offset_difference_m: f64,
+    pub(super) pairs: Vec<(usize, usize)>,
 }
 
-fn pair_classes(offsets_m: &[f64; N_AXLES]) -> Vec<PairClass> {
+pub(super) fn pair_classes(offsets_m: &[f64; N_AXLES]) -> Vec<PairClass> {
     let mut classes: Vec<PairClass> = Vec::new();
     for j in 0..N_AXLES {
         for k in j + 1..N_AXLES {
@@ -162,51 +154,53 @@ fn pair_classes(offsets_m: &[f64; N_AXLES]) -> Vec<PairClass> {
     classes
 }
 
-/// Speeds evaluated together by [`SpeedColumns::variances`], one per vector lane.
+/// A node's damping features at damping change `delta`, handed to `put(point, feature,
+/// value)`: sum_j |h_j|^2, then per pair class 2 Re and -2 Im of sum h_j conj(h_k).
+fn node_features(
+    node: &Node,
+    classes: &[PairClass],
+    delta: f64,
+    mut put: impl FnMut(usize, usize, f64),
+) {
+    let h = node_response(node, delta, Weighting::Wab);
+    for (p, h) in h.iter().enumerate() {
+        put(p, 0, h.iter().map(|z| z.norm_sqr()).sum());
+        for (c, class) in classes.iter().enumerate() {
+            let q: C64 = class.pairs.iter().map(|&(j, k)| h[j] * h[k].conj()).sum();
+            put(p, 1 + 2 * c, 2.0 * q.re);
+            put(p, 2 + 2 * c, -2.0 * q.im);
+        }
+    }
+}
+
+/// Speeds summed side by side by [`SpeedColumns::variances`].
 const LANES: usize = 8;
 
-/// Chosen speeds of a [`SpeedBasis`] laid out for the evaluation of one damping ratio at a
-/// time ([`ComfortModel::speed_columns`]): the inner loop of the compromise search.
+/// Chosen speeds of a [`SpeedBasis`] ([`ComfortModel::speed_columns`]), evaluated one
+/// damping ratio at a time: the inner loop of the compromise search.
 #[derive(Debug, Clone)]
 pub struct SpeedColumns<'a> {
     model: &'a ComfortModel,
-    classes: Vec<PairClass>,
-    n_feat: usize,
-    speeds: usize,
-    /// `[block][row][lane]`: LANES speeds per block, the last block padded with zeros.
-    blocked: Vec<f64>,
+    basis: &'a SpeedBasis,
+    speed_indices: Vec<usize>,
 }
 
 impl ComfortModel {
     /// The speeds `speed_indices` of `basis` (indices into the speeds it was built for),
-    /// ready for [`SpeedColumns::variances`].
+    /// for [`SpeedColumns::variances`].
     pub fn speed_columns<'a>(
         &'a self,
-        basis: &SpeedBasis,
+        basis: &'a SpeedBasis,
         speed_indices: &[usize],
     ) -> SpeedColumns<'a> {
-        let rows = basis.basis.nrows();
-        let mut blocked = vec![0.0; rows * LANES * speed_indices.len().div_ceil(LANES)];
-        blocked
-            .par_chunks_mut(rows * LANES)
-            .zip(speed_indices.par_chunks(LANES))
-            .for_each(|(block, indices)| {
-                let columns: Vec<&[f64]> = indices
-                    .iter()
-                    .map(|&i| &basis.basis.as_slice()[i * rows..(i + 1) * rows])
-                    .collect();
-                for (r, out) in block.chunks_exact_mut(LANES).enumerate() {
-                    for (lane, column) in out.iter_mut().zip(&columns) {
-                        *lane = column[r];
-                    }
-                }
-            });
+        assert!(
+            speed_indices.iter().all(|&i| i < basis.basis.ncols()),
+            "speed indices inside the basis"
+        );
         SpeedColumns {
             model: self,
-            classes: basis.classes.clone(),
-            n_feat: basis.n_feat,
-            speeds: speed_indices.len(),
-            blocked,
+            basis,
+            speed_indices: speed_indices.to_vec(),
         }
     }
 }
@@ -219,45 +213,53 @@ impl SpeedColumns<'_> {
     /// is how nalgebra forms the product of a matrix with fewer than 6 rows (one
     /// damping ratio: 3 rows): column by column, a multiply and an add per row. So this
     /// equals `variances_on` of the same speeds for `&[zeta_c]` to the bit (a test
-    /// checks it), while evaluating eight speeds per pass in vector registers, in
-    /// parallel over the blocks of speeds.
+    /// checks it), while summing eight speeds' columns side by side in vector
+    /// registers, in parallel over groups of eight speeds.
     pub fn variances(&self, zeta_c: f64) -> Vec<[f64; 3]> {
-        let features = self
-            .model
-            .damping_features(&self.classes, self.n_feat, zeta_c);
+        let (classes, n_feat) = (&self.basis.classes, self.basis.n_feat);
+        let features = self.model.damping_features(classes, n_feat, zeta_c);
         let rows = features.len() / 3;
         let (f0, rest) = features.split_at(rows);
         let (f1, f2) = rest.split_at(rows);
-        let blocks: Vec<[[f64; LANES]; 3]> = self
-            .blocked
-            .par_chunks(rows * LANES)
-            .map(|block| block_variances([f0, f1, f2], block))
+        let basis = self.basis.basis.as_slice();
+        let groups: Vec<[[f64; LANES]; 3]> = self
+            .speed_indices
+            .par_chunks(LANES)
+            .map(|indices| {
+                // a short last group repeats its last speed in the spare lanes
+                let columns: [&[f64]; LANES] = std::array::from_fn(|l| {
+                    let i = indices[l.min(indices.len() - 1)];
+                    &basis[i * rows..(i + 1) * rows]
+                });
+                column_variances([f0, f1, f2], columns)
+            })
             .collect();
-        blocks
+        groups
             .iter()
             .flat_map(|acc| (0..LANES).map(move |l| [acc[0][l], acc[1][l], acc[2][l]]))
-            .take(self.speeds)
+            .take(self.speed_indices.len())
             .collect()
     }
 }
 
-/// sum_r f_p[r] b[r][lane] for the three points and the block's speeds, in row order
-/// (the first product, then a multiply and an add per row).
-fn block_variances(f: [&[f64]; 3], block: &[f64]) -> [[f64; LANES]; 3] {
-    let mut rows = block
-        .chunks_exact(LANES)
-        .zip(f[0].iter().zip(f[1]).zip(f[2]));
-    let Some((first, ((&x0, &x1), &x2))) = rows.next() else {
+/// sum_r f_p[r] column_l[r] for the three points and LANES columns, in row order (the
+/// first product, then a multiply and an add per row).
+fn column_variances(f: [&[f64]; 3], columns: [&[f64]; LANES]) -> [[f64; LANES]; 3] {
+    let rows = f[0].len();
+    let (f0, f1, f2) = (&f[0][..rows], &f[1][..rows], &f[2][..rows]);
+    let columns = columns.map(|c| &c[..rows]);
+    if rows == 0 {
         return [[0.0; LANES]; 3];
-    };
-    let first: &[f64; LANES] = first.try_into().expect("a row of LANES speeds");
+    }
+    let first: [f64; LANES] = std::array::from_fn(|l| columns[l][0]);
     let (mut a0, mut a1, mut a2) = (
-        first.map(|b| x0 * b),
-        first.map(|b| x1 * b),
-        first.map(|b| x2 * b),
+        first.map(|b| f0[0] * b),
+        first.map(|b| f1[0] * b),
+        first.map(|b| f2[0] * b),
     );
-    for (b, ((&x0, &x1), &x2)) in rows {
-        let b: &[f64; LANES] = b.try_into().expect("a row of LANES speeds");
+    for r in 1..rows {
+        let b: [f64; LANES] = std::array::from_fn(|l| columns[l][r]);
+        let (x0, x1, x2) = (f0[r], f1[r], f2[r]);
         for l in 0..LANES {
             a0[l] += x0 * b[l];
             a1[l] += x1 * b[l];

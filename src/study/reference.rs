@@ -4,9 +4,9 @@
 //! defaults and on other configurations.
 //!
 //! Provenance: `run` and the three writers of commit 01d8e0d (`src/study/mod.rs`,
-//! `src/report/tables.rs`), with `at_speed` replaced by `reference_at_speed`, the
-//! per-node slice of that commit (`src/comfort/reference.rs`). The grid's matrix product
-//! (`speed_basis`, `variances_on`) is shared: it did not change.
+//! `src/report/tables.rs`), with `at_speed` replaced by `reference_at_speed`, the old
+//! per-node slice of that commit, and `speed_basis` and `variances_on` by their copies of
+//! that commit (`src/comfort/reference.rs`).
 
 use std::fmt::Write;
 
@@ -31,9 +31,9 @@ pub(crate) fn reference_run(
     let speeds_kmh = config.speeds_kmh.values();
     let zetas = config.zetas.values();
     let speeds: Vec<f64> = speeds_kmh.iter().map(|v| v / 3.6).collect();
-    let basis = model.speed_basis(&speeds, &spectrum);
+    let basis = model.reference_speed_basis(&speeds, &spectrum);
     let n_mv: Vec<Vec<[f64; 3]>> = model
-        .variances_on(&basis, &zetas)
+        .reference_variances_on(&basis, &zetas)
         .into_iter()
         .map(|row| {
             row.into_iter()
@@ -72,7 +72,7 @@ pub(crate) fn reference_run(
         .filter(|&i| speeds_kmh[i] >= lo - 1e-9 && speeds_kmh[i] <= hi + 1e-9)
         .collect();
     let range_speeds: Vec<f64> = speed_indices.iter().map(|&i| speeds[i]).collect();
-    let range_basis = model.speed_basis(&range_speeds, &spectrum);
+    let range_basis = model.reference_speed_basis(&range_speeds, &spectrum);
     let compromises = [Criterion::Minimax, Criterion::WeightedSum(config.weights)]
         .into_iter()
         .map(|criterion| {
@@ -87,7 +87,7 @@ pub(crate) fn reference_run(
                 .collect();
             let at = |zeta: f64| -> Vec<[f64; 3]> {
                 model
-                    .variances_on(&range_basis, &[zeta])
+                    .reference_variances_on(&range_basis, &[zeta])
                     .into_iter()
                     .map(|row| row[0].map(|s| n_mv_from_sigma(s.sqrt())))
                     .collect()
