@@ -7,6 +7,7 @@
 //! leaves no complete-looking file behind.
 
 pub mod figures;
+mod number;
 pub mod ride;
 pub mod staging;
 pub mod tables;

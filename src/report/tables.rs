@@ -4,10 +4,14 @@
 //! value reads as the user wrote it (`0.08`, not `0.08000000000000002`, which
 //! [`Grid::values`](crate::study::Grid::values) already rounds away). N_MV, optimal damping
 //! ratios and losses get a fixed number of decimals: six for N_MV (well below the 1e-4
-//! relative accuracy of the quadrature) and for zeta (well below the 1e-3 of the optimiser).
+//! relative accuracy of the quadrature) and for zeta (well below the 1e-3 of the optimiser),
+//! four for losses in percent. The CSV writers build their rows by hand
+//! (`number::push_fixed`, the grid values formatted once): the same bytes as `write!` with
+//! `{}` and `{:.6}`, at a fraction of the cost.
 
 use std::fmt::Write;
 
+use super::number::{push_fixed, shortest};
 use crate::model::points::Point;
 use crate::study::{Compromise, StudyResult};
 
@@ -20,13 +24,19 @@ pub const COMPROMISE_HEADER: &str = "criterion,zeta_c,speed_kmh,point,n_mv,n_mv_
 
 /// N_MV for every speed x damping ratio x point of the grid.
 pub fn comfort_csv(result: &StudyResult) -> String {
-    let mut out = String::with_capacity(32 * result.speeds_kmh.len() * result.zetas.len() * 3);
+    let (speeds, zetas) = (shortest(&result.speeds_kmh), shortest(&result.zetas));
+    let mut out = String::with_capacity(32 * speeds.len() * zetas.len() * 3);
     out.push_str(COMFORT_HEADER);
     out.push('\n');
-    for (speed, row) in result.speeds_kmh.iter().zip(&result.n_mv) {
-        for (zeta, values) in result.zetas.iter().zip(row) {
+    for (speed, row) in speeds.iter().zip(&result.n_mv) {
+        for (zeta, values) in zetas.iter().zip(row) {
             for point in Point::ALL {
-                let _ = writeln!(out, "{speed},{zeta},{point},{:.6}", values[point as usize]);
+                for field in [speed.as_str(), zeta, point.name()] {
+                    out.push_str(field);
+                    out.push(',');
+                }
+                push_fixed(&mut out, values[point as usize], 6);
+                out.push('\n');
             }
         }
     }
@@ -35,13 +45,20 @@ pub fn comfort_csv(result: &StudyResult) -> String {
 
 /// The optimal damping ratio and the minimum N_MV per speed and point.
 pub fn optimum_csv(result: &StudyResult) -> String {
-    let mut out = String::new();
+    let mut out = String::with_capacity(48 * result.speeds_kmh.len() * 3);
     out.push_str(OPTIMUM_HEADER);
     out.push('\n');
-    for (speed, optima) in result.speeds_kmh.iter().zip(&result.optimum) {
+    for (speed, optima) in shortest(&result.speeds_kmh).iter().zip(&result.optimum) {
         for point in Point::ALL {
             let o = optima[point as usize];
-            let _ = writeln!(out, "{speed},{point},{:.6},{:.6}", o.zeta_opt, o.n_mv_min);
+            for field in [speed.as_str(), point.name()] {
+                out.push_str(field);
+                out.push(',');
+            }
+            push_fixed(&mut out, o.zeta_opt, 6);
+            out.push(',');
+            push_fixed(&mut out, o.n_mv_min, 6);
+            out.push('\n');
         }
     }
     out
@@ -50,23 +67,31 @@ pub fn optimum_csv(result: &StudyResult) -> String {
 /// One row per criterion x speed in the compromise range x point: N_MV at the compromise
 /// damping against the point's own minimum at that speed.
 pub fn compromise_csv(result: &StudyResult) -> String {
-    let mut out = String::new();
+    let speeds = shortest(&result.speeds_kmh);
+    let rows: usize = result
+        .compromises
+        .iter()
+        .map(|c| c.speed_indices.len())
+        .sum();
+    let mut out = String::with_capacity(80 * 3 * rows + 64);
     out.push_str(COMPROMISE_HEADER);
     out.push('\n');
     for c in &result.compromises {
+        let mut prefix = format!("{},", c.criterion.name());
+        push_fixed(&mut prefix, c.zeta, 6);
+        prefix.push(',');
         for (k, &i) in c.speed_indices.iter().enumerate() {
             for point in Point::ALL {
                 let p = point as usize;
-                let _ = writeln!(
-                    out,
-                    "{},{:.6},{},{point},{:.6},{:.6},{:.4}",
-                    c.criterion.name(),
-                    c.zeta,
-                    result.speeds_kmh[i],
-                    c.n_mv[k][p],
-                    result.optimum[i][p].n_mv_min,
-                    result.loss_percent(c, k, point),
-                );
+                for field in [prefix.as_str(), &speeds[i], ",", point.name(), ","] {
+                    out.push_str(field);
+                }
+                push_fixed(&mut out, c.n_mv[k][p], 6);
+                out.push(',');
+                push_fixed(&mut out, result.optimum[i][p].n_mv_min, 6);
+                out.push(',');
+                push_fixed(&mut out, result.loss_percent(c, k, point), 4);
+                out.push('\n');
             }
         }
     }
