@@ -22,7 +22,7 @@ use crate::model::modes::Mode;
 use crate::model::points::Point;
 use crate::study::StudyResult;
 
-pub use staging::StagedOutput;
+pub use staging::{StagedOutput, StagedWriter};
 
 /// A failure while writing outputs. Messages name the file, because the user has to act
 /// on it (permissions, disk space, a file where a directory was expected).
