@@ -7,6 +7,8 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 use railride::comfort::ComfortModel;
+use railride::report::StagedOutput;
+use railride::report::ride::{FrequencyDomain, RIDE_FILES, write_ride};
 use railride::ride::{RideConfig, run_ride};
 use railride::track::{TrackQuality, TrackSpectrum};
 use railride::{Point, Vehicle, VehicleParams};
@@ -210,4 +212,104 @@ fn bad_ride_arguments_are_named_and_write_nothing() {
         .collect();
     assert_eq!(left, ["aw_psd.svg"]);
     fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `railride ride` streams ride.csv and gathers the figure's points as it runs; what it
+/// writes is byte for byte what the library writes from a ride kept in memory (45 s: 4,500
+/// samples, so the a_w figure draws bins of 3 samples).
+#[test]
+fn streamed_ride_files_equal_the_in_memory_ones() {
+    let dir = scratch("stream");
+    let (streamed, kept) = (dir.join("streamed"), dir.join("kept"));
+    let o = railride(&[
+        "ride",
+        "--speed-kmh",
+        "250",
+        "--zeta",
+        "0.12",
+        "--duration",
+        "45",
+        "--seed",
+        "3",
+        "--out",
+        streamed.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let params = VehicleParams::default();
+    let mut config = RideConfig::new(
+        250.0 / 3.6,
+        0.12,
+        TrackSpectrum::ore_b176(TrackQuality::Low),
+        3,
+    );
+    config.duration_s = 45.0;
+    let result = run_ride(&params, &config).unwrap();
+    assert_eq!(result.history.len(), 4500);
+    let model = ComfortModel::standard(&Vehicle::new(&params).unwrap());
+    let freq = FrequencyDomain::of(&model, &config, &result);
+    write_ride(&result, &freq, StagedOutput::new(&kept).unwrap()).unwrap();
+    for name in RIDE_FILES {
+        let (a, b) = (
+            fs::read(streamed.join(name)).unwrap(),
+            fs::read(kept.join(name)).unwrap(),
+        );
+        assert!(a == b, "{name} differs");
+    }
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The largest resident set of `railride ride` for `duration` seconds at 300 km/h [kB],
+/// from the child's VmHWM (its high-water mark), read every millisecond while it runs.
+#[cfg(target_os = "linux")]
+fn ride_peak_rss_kb(tag: &str, duration: &str) -> u64 {
+    let dir = scratch(tag);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_railride"))
+        .args([
+            "ride",
+            "--speed-kmh",
+            "300",
+            "--zeta",
+            "0.15",
+            "--duration",
+            duration,
+            "--out",
+            dir.join("out").to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("the binary runs");
+    let status = format!("/proc/{}/status", child.id());
+    let mut peak = 0;
+    loop {
+        // a zombie's status has no VmHWM: only readings of the live process count
+        if let Some(kb) = fs::read_to_string(&status).ok().and_then(|s| {
+            s.lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        }) {
+            peak = peak.max(kb);
+        }
+        if let Some(exit) = child.try_wait().unwrap() {
+            assert!(exit.success(), "ride of {duration} s failed");
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(1));
+    }
+    fs::remove_dir_all(&dir).unwrap();
+    peak
+}
+
+/// Memory does not grow with the ride's length: a 10 minute ride (60,000 rows of
+/// ride.csv) peaks within 1.2 x of a 10 s ride. Keeping the time history, as the command
+/// did before it streamed, a 10 minute ride peaked at 26 MB against 6.3 MB for 10 s.
+#[cfg(target_os = "linux")]
+#[test]
+fn ride_memory_does_not_grow_with_its_length() {
+    let short = ride_peak_rss_kb("rss-short", "10");
+    let long = ride_peak_rss_kb("rss-long", "600");
+    assert!(short > 1000, "a plausible reading: {short} kB");
+    assert!(
+        long as f64 <= 1.2 * short as f64,
+        "10 min: {long} kB, 10 s: {short} kB"
+    );
 }

@@ -11,11 +11,11 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use railride::comfort::ComfortModel;
 use railride::error::Range;
 use railride::model::modes::modes;
-use railride::report::ride::FrequencyDomain;
+use railride::report::ride::{FrequencyDomain, RideRecorder};
 use railride::report::track::{TrackColumns, TrackRecord, track_csv, write_track_csv};
 use railride::report::{self, StagedOutput};
 use railride::ride::run::{RIDE_DURATION_S, RIDE_STEP_S};
-use railride::ride::{RideConfig, run_ride};
+use railride::ride::{RideConfig, run_ride_with};
 use railride::study::{self, Grid, StudyConfig};
 use railride::track::SPEED_RANGE_KM_PER_H;
 use railride::track::{TrackQuality, TrackSpectrum};
@@ -458,12 +458,17 @@ fn study(vehicle: &Vehicle, config: &StudyConfig, out: &Path) -> Result<(), Fail
     ))
 }
 
+/// The ride streams ride.csv and the figure's points as it runs: memory stays the same for
+/// a 5 minute and a 24 hour ride.
 fn ride(params: &VehicleParams, config: &RideConfig, out: &Path) -> Result<(), Failure> {
     let staged = StagedOutput::new(out)?;
-    let result = run_ride(params, config)?;
+    let mut recorder = RideRecorder::new(staged, config.samples()?)?;
+    let result = run_ride_with(params, config, |sample| {
+        recorder.push(sample).map_err(Failure::from)
+    })?;
     let model = ComfortModel::standard(&Vehicle::new(params)?);
     let freq = FrequencyDomain::of(&model, config, &result);
-    let written = report::ride::write_ride(&result, &freq, staged)?;
+    let written = recorder.finish(&result, &freq)?;
     emit(&report::ride::ride_summary(config, &result, &freq))?;
     emit(&format!(
         "wrote {} files to {}\n",

@@ -10,5 +10,5 @@ pub mod welch;
 
 pub use drive::RideDrive;
 pub use en12299::ComfortStatistics;
-pub use run::{RideConfig, RideResult, RideSample, run_ride};
+pub use run::{RideConfig, RideResult, RideSample, run_ride, run_ride_with};
 pub use welch::{Psd, Welch, welch_psd};

@@ -7,7 +7,9 @@
 //! transient (the slowest mode, carbody bounce at about 1 Hz with zeta_c = 0.15, decays
 //! as e^(-t / 1.1 s)) does not enter the statistics; the recorded ride follows on the
 //! same rail. Everything of the recorded part is accumulated online (EN 12299
-//! statistics, rms, Welch PSDs); only a decimated time history is kept.
+//! statistics, rms, Welch PSDs); the decimated time history is kept ([`run_ride`]) or
+//! handed out sample by sample ([`run_ride_with`], what `railride ride` streams to
+//! `ride.csv`).
 
 use crate::coach::{Coach, IntegerParameter, Observable, Parameter};
 use crate::error::{Error, Range};
@@ -75,6 +77,12 @@ impl RideConfig {
             welch_segment: 8192,
         }
     }
+
+    /// Number of samples the ride keeps: one every `record_every` steps of the record.
+    pub fn samples(&self) -> Result<u64, Error> {
+        let steps = steps_for("ride steps", self.duration_s, self.step_s)?;
+        Ok(steps.checked_div(self.record_every as u64).unwrap_or(0))
+    }
 }
 
 /// One kept instant of the ride.
@@ -105,7 +113,8 @@ pub struct RideResult {
     pub aw_psd: [Psd; 3],
     /// Welch PSDs of the carbody accelerations.
     pub acc_psd: [Psd; 3],
-    /// The decimated time history.
+    /// The decimated time history ([`run_ride`]; empty from [`run_ride_with`], which
+    /// hands the samples out as the ride runs).
     pub history: Vec<RideSample>,
     /// Number of recorded steps.
     pub steps: u64,
@@ -153,8 +162,27 @@ fn ride_coach(params: &VehicleParams, config: &RideConfig) -> Result<Coach, Erro
     Ok(coach)
 }
 
-/// Rides `params`' coach as `config` says.
+/// Rides `params`' coach as `config` says, keeping the decimated time history in
+/// [`RideResult::history`].
 pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResult, Error> {
+    // (a configuration error is reported by the ride, in its order of checks)
+    let mut history = Vec::with_capacity(config.samples().unwrap_or(0) as usize);
+    let mut result = run_ride_with(params, config, |sample| {
+        history.push(*sample);
+        Ok::<(), Error>(())
+    })?;
+    result.history = history;
+    Ok(result)
+}
+
+/// Rides `params`' coach as `config` says and hands every kept sample to `on_sample` as
+/// the ride runs, instead of keeping it (the result's `history` stays empty): memory does
+/// not grow with the ride's length. An error from `on_sample` ends the ride.
+pub fn run_ride_with<E: From<Error>>(
+    params: &VehicleParams,
+    config: &RideConfig,
+    mut on_sample: impl FnMut(&RideSample) -> Result<(), E>,
+) -> Result<RideResult, E> {
     Error::check("ride duration [s]", config.duration_s, RIDE_DURATION_S)?;
     Error::check(
         "speed [m/s]",
@@ -169,37 +197,22 @@ pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResul
     }
     coach.restart_statistics();
     let n = steps_for("ride steps", config.duration_s, h)?;
-    // a short ride gets shorter segments (at least one must complete)
-    let mut segment = config.welch_segment.max(8);
-    while segment as u64 > n && segment > 8 {
-        segment /= 2;
-    }
-    let new_welch = || Welch::new(h, segment);
-    let mut aw_welch = [new_welch()?, new_welch()?, new_welch()?];
-    let mut acc_welch = [new_welch()?, new_welch()?, new_welch()?];
-    let (mut acc_sq, mut aw_sq) = ([0.0; 3], [0.0; 3]);
-    let mut history =
-        Vec::with_capacity((n as usize).checked_div(config.record_every).unwrap_or(0) + 1);
+    let mut statistics = RecordStatistics::new(h, config.welch_segment, n)?;
     for k in 0..n {
         coach.step(coach.time_s(), h)?;
         let y = coach.outputs()?;
         let acc = Point::ALL.map(|p| y[Output::CarbodyAcceleration(p).index()]);
         let aw = Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
-        for i in 0..3 {
-            acc_sq[i] += acc[i] * acc[i];
-            aw_sq[i] += aw[i] * aw[i];
-            acc_welch[i].push(acc[i]);
-            aw_welch[i].push(aw[i]);
-        }
+        statistics.push(acc, aw);
         if config.record_every > 0 && (k + 1) % config.record_every as u64 == 0 {
             let heights_m = Axle::ALL.map(|a| coach.observed(Observable::AppliedHeight(a)));
-            history.push(RideSample {
+            on_sample(&RideSample {
                 time_s: (k + 1) as f64 * h,
                 distance_m: coach.drive().distance_m(),
                 heights_m,
                 acc_m_per_s2: acc,
                 aw_m_per_s2: aw,
-            });
+            })?;
         }
     }
     let comfort = coach
@@ -207,17 +220,56 @@ pub fn run_ride(params: &VehicleParams, config: &RideConfig) -> Result<RideResul
         .comfort()
         .cloned()
         .expect("at least one step was recorded");
-    let rms = |sq: [f64; 3]| sq.map(|s| (s / n as f64).sqrt());
-    let psd = |w: &[Welch; 3]| -> Result<[Psd; 3], Error> {
-        Ok([w[0].estimate()?, w[1].estimate()?, w[2].estimate()?])
-    };
-    Ok(RideResult {
-        comfort,
-        acc_rms_m_per_s2: rms(acc_sq),
-        aw_rms_m_per_s2: rms(aw_sq),
-        aw_psd: psd(&aw_welch)?,
-        acc_psd: psd(&acc_welch)?,
-        history,
-        steps: n,
-    })
+    Ok(statistics.finish(comfort, n)?)
+}
+
+/// The running sums of the record: mean squares and Welch PSDs of the carbody and the
+/// weighted accelerations, fed one step at a time (fixed size, whatever the length).
+struct RecordStatistics {
+    acc_sq: [f64; 3],
+    aw_sq: [f64; 3],
+    acc_welch: [Welch; 3],
+    aw_welch: [Welch; 3],
+}
+
+impl RecordStatistics {
+    fn new(step_s: f64, welch_segment: usize, steps: u64) -> Result<Self, Error> {
+        // a short ride gets shorter segments (at least one must complete)
+        let mut segment = welch_segment.max(8);
+        while segment as u64 > steps && segment > 8 {
+            segment /= 2;
+        }
+        let new_welch = || Welch::new(step_s, segment);
+        Ok(Self {
+            acc_sq: [0.0; 3],
+            aw_sq: [0.0; 3],
+            acc_welch: [new_welch()?, new_welch()?, new_welch()?],
+            aw_welch: [new_welch()?, new_welch()?, new_welch()?],
+        })
+    }
+
+    fn push(&mut self, acc: [f64; 3], aw: [f64; 3]) {
+        for i in 0..3 {
+            self.acc_sq[i] += acc[i] * acc[i];
+            self.aw_sq[i] += aw[i] * aw[i];
+            self.acc_welch[i].push(acc[i]);
+            self.aw_welch[i].push(aw[i]);
+        }
+    }
+
+    fn finish(self, comfort: [ComfortStatistics; 3], steps: u64) -> Result<RideResult, Error> {
+        let rms = |sq: [f64; 3]| sq.map(|s| (s / steps as f64).sqrt());
+        let psd = |w: &[Welch; 3]| -> Result<[Psd; 3], Error> {
+            Ok([w[0].estimate()?, w[1].estimate()?, w[2].estimate()?])
+        };
+        Ok(RideResult {
+            comfort,
+            acc_rms_m_per_s2: rms(self.acc_sq),
+            aw_rms_m_per_s2: rms(self.aw_sq),
+            aw_psd: psd(&self.aw_welch)?,
+            acc_psd: psd(&self.acc_welch)?,
+            history: Vec::new(),
+            steps,
+        })
+    }
 }
