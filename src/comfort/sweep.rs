@@ -24,7 +24,7 @@ impl ComfortModel {
         let mut cols = vec![0.0; 3 * rows];
         for (n, node) in self.nodes.iter().enumerate() {
             node_features(node, classes, delta, |p, f, v| {
-                cols[p * rows + n * n_feat + f] = v
+                cols[p * rows + n * n_feat + f] = v;
             });
         }
         cols
@@ -174,7 +174,7 @@ fn node_features(
 }
 
 /// Speeds summed side by side by [`SpeedColumns::variances`].
-const LANES: usize = 8;
+const LANES: usize = 4;
 
 /// Chosen speeds of a [`SpeedBasis`] ([`ComfortModel::speed_columns`]), evaluated one
 /// damping ratio at a time: the inner loop of the compromise search.
@@ -213,8 +213,8 @@ impl SpeedColumns<'_> {
     /// is how nalgebra forms the product of a matrix with fewer than 6 rows (one
     /// damping ratio: 3 rows): column by column, a multiply and an add per row. So this
     /// equals `variances_on` of the same speeds for `&[zeta_c]` to the bit (a test
-    /// checks it), while summing eight speeds' columns side by side in vector
-    /// registers, in parallel over groups of eight speeds.
+    /// checks it), while summing four speeds' columns side by side in vector
+    /// registers, in parallel over groups of four speeds.
     pub fn variances(&self, zeta_c: f64) -> Vec<[f64; 3]> {
         let (classes, n_feat) = (&self.basis.classes, self.basis.n_feat);
         let features = self.model.damping_features(classes, n_feat, zeta_c);
@@ -243,22 +243,25 @@ impl SpeedColumns<'_> {
 }
 
 /// sum_r f_p[r] column_l[r] for the three points and LANES columns, in row order (the
-/// first product, then a multiply and an add per row).
+/// first product, then a multiply and an add per row). Four columns keep the twelve
+/// running sums, the four column values and the three features in registers.
+#[inline(never)]
 fn column_variances(f: [&[f64]; 3], columns: [&[f64]; LANES]) -> [[f64; LANES]; 3] {
     let rows = f[0].len();
+    let [c0, c1, c2, c3] = columns;
     let (f0, f1, f2) = (&f[0][..rows], &f[1][..rows], &f[2][..rows]);
-    let columns = columns.map(|c| &c[..rows]);
+    let (c0, c1, c2, c3) = (&c0[..rows], &c1[..rows], &c2[..rows], &c3[..rows]);
     if rows == 0 {
         return [[0.0; LANES]; 3];
     }
-    let first: [f64; LANES] = std::array::from_fn(|l| columns[l][0]);
+    let first = [c0[0], c1[0], c2[0], c3[0]];
     let (mut a0, mut a1, mut a2) = (
         first.map(|b| f0[0] * b),
         first.map(|b| f1[0] * b),
         first.map(|b| f2[0] * b),
     );
     for r in 1..rows {
-        let b: [f64; LANES] = std::array::from_fn(|l| columns[l][r]);
+        let b = [c0[r], c1[r], c2[r], c3[r]];
         let (x0, x1, x2) = (f0[r], f1[r], f2[r]);
         for l in 0..LANES {
             a0[l] += x0 * b[l];
@@ -278,7 +281,7 @@ mod tests {
 
     /// The compromise search's evaluation gives what the matrix product of one damping
     /// ratio gives, to the bit, for any subset of the speeds (here every third of 25,
-    /// not a multiple of the 8 lanes).
+    /// not a multiple of the 4 lanes).
     #[test]
     fn speed_columns_equal_the_one_zeta_product_to_the_bit() {
         let model = ComfortModel::standard(&Vehicle::new(&VehicleParams::default()).unwrap());
