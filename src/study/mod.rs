@@ -11,7 +11,7 @@ use std::rc::Rc;
 
 use rayon::prelude::*;
 
-use crate::comfort::{ComfortModel, SpeedColumns, n_mv_from_sigma};
+use crate::comfort::{ComfortModel, SpeedBasis, SpeedColumns, n_mv_from_sigma};
 use crate::error::{Error, Range};
 use crate::model::points::Point;
 use crate::optimize::brent_minimize_with_ends;
@@ -210,17 +210,43 @@ pub fn run(
                 .collect()
         })
         .collect();
+    // The optimum searches (per speed, on both cores) and the compromise searches (one
+    // damping ratio after another, each evaluation in parallel over the speeds, with
+    // serial steps between) run side by side, so that each fills the other's gaps.
+    let (optimum, compromises) = rayon::join(
+        || optimum_search(model, &spectrum, &speeds, &zetas, &n_mv, progress),
+        || compromise_search(model, &basis, config, &speeds_kmh, &zetas, &n_mv),
+    );
+    Ok(StudyResult {
+        config: config.clone(),
+        speeds_kmh,
+        zetas,
+        n_mv,
+        optimum,
+        compromises,
+    })
+}
+
+/// The damping ratio minimising N_MV at each speed and point, by Brent's method from the
+/// grid's bracket, `[speed][point]`.
+fn optimum_search(
+    model: &ComfortModel,
+    spectrum: &TrackSpectrum,
+    speeds: &[f64],
+    zetas: &[f64],
+    n_mv: &[Vec<[f64; 3]>],
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<[Optimum; 3]> {
     let total = speeds.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let optimum: Vec<[Optimum; 3]> = speeds
+    speeds
         .par_iter()
         .zip(n_mv.par_iter())
         .map(|(&v, row)| {
-            let slice = model.at_speed(v, &spectrum);
+            let slice = model.at_speed(v, spectrum);
             let result = Point::ALL.map(|point| {
                 let values: Vec<f64> = row.iter().map(|r| r[point as usize]).collect();
-                let (zeta_opt, n_mv_min) =
-                    refine_minimum(&zetas, &values, |z| slice.n_mv(z, point));
+                let (zeta_opt, n_mv_min) = refine_minimum(zetas, &values, |z| slice.n_mv(z, point));
                 let at_bound = zeta_opt <= zetas[0] + ZETA_TOLERANCE
                     || zeta_opt >= zetas[zetas.len() - 1] - ZETA_TOLERANCE;
                 Optimum {
@@ -235,29 +261,38 @@ pub fn run(
             );
             result
         })
-        .collect();
+        .collect()
+}
+
+/// The compromise damping ratio of each criterion over the compromise speed range.
+fn compromise_search(
+    model: &ComfortModel,
+    basis: &SpeedBasis,
+    config: &StudyConfig,
+    speeds_kmh: &[f64],
+    zetas: &[f64],
+    n_mv: &[Vec<[f64; 3]>],
+) -> Vec<Compromise> {
     let (lo, hi) = config.compromise_range_kmh;
-    let speed_indices: Vec<usize> = (0..speeds.len())
+    let speed_indices: Vec<usize> = (0..speeds_kmh.len())
         .filter(|&i| speeds_kmh[i] >= lo - 1e-9 && speeds_kmh[i] <= hi + 1e-9)
         .collect();
     let tables = CompromiseTables {
-        columns: model.speed_columns(&basis, &speed_indices),
+        columns: model.speed_columns(basis, &speed_indices),
         evaluated: RefCell::new(Vec::new()),
     };
     let at = |zeta: f64| tables.at(zeta);
-    let compromises = [Criterion::Minimax, Criterion::WeightedSum(config.weights)]
+    [Criterion::Minimax, Criterion::WeightedSum(config.weights)]
         .into_iter()
         .map(|criterion| {
             let evaluate = |table: &[[f64; 3]]| criterion_value(criterion, table);
-            let on_grid: Vec<f64> = zetas
-                .iter()
-                .enumerate()
-                .map(|(z, _)| {
+            let on_grid: Vec<f64> = (0..zetas.len())
+                .map(|z| {
                     let table: Vec<[f64; 3]> = speed_indices.iter().map(|&i| n_mv[i][z]).collect();
                     evaluate(&table)
                 })
                 .collect();
-            let (zeta, value) = refine_minimum(&zetas, &on_grid, |z| evaluate(&at(z)));
+            let (zeta, value) = refine_minimum(zetas, &on_grid, |z| evaluate(&at(z)));
             Compromise {
                 criterion,
                 zeta,
@@ -266,15 +301,7 @@ pub fn run(
                 n_mv: at(zeta).to_vec(),
             }
         })
-        .collect();
-    Ok(StudyResult {
-        config: config.clone(),
-        speeds_kmh,
-        zetas,
-        n_mv,
-        optimum,
-        compromises,
-    })
+        .collect()
 }
 
 /// N_MV over the compromise range at one damping ratio after another, from the range's
