@@ -11,12 +11,19 @@
 //! by run with this one, so that a before/after comparison sees the same load. Each run
 //! writes into its own scratch directory (all 7 files: CSV, SVG, flushed and renamed, as
 //! the command does); `railride --version` is timed as well, the floor of process start.
+//!
+//! On a shared machine the wall time is mostly the share of the cores the process gets;
+//! the mean CPU time per run (user + system, from the children's times in
+//! /proc/self/stat, Linux) depends much less on the load, and on two idle cores the wall
+//! time lies between half of it and all of it.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;
 
-fn run_once(binary: &Path, args: &[&str]) -> f64 {
+/// Wall time [s] of one run; its CPU time is added to `cpu_s` when it can be read.
+fn run_once(binary: &Path, args: &[&str], cpu_s: &mut Option<f64>) -> f64 {
+    let before = children_cpu_s();
     let t = Instant::now();
     let status = Command::new(binary)
         .args(args)
@@ -26,7 +33,21 @@ fn run_once(binary: &Path, args: &[&str]) -> f64 {
         .expect("the binary runs");
     let elapsed = t.elapsed().as_secs_f64();
     assert!(status.success(), "{} {args:?} failed", binary.display());
+    if let (Some(total), Some(a), Some(b)) = (cpu_s.as_mut(), before, children_cpu_s()) {
+        *total += b - a;
+    }
     elapsed
+}
+
+/// CPU time [s] of all waited-for children so far (user + system), from /proc/self/stat
+/// (in USER_HZ = 100 ticks per second); `None` off Linux.
+fn children_cpu_s() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // fields after the command name, which is in parentheses and may contain spaces
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    // cutime and cstime are fields 16 and 17 of the line, 14 and 15 after the name
+    let ticks: f64 = fields.get(13)?.parse::<f64>().ok()? + fields.get(14)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
 }
 
 fn load_average() -> String {
@@ -68,24 +89,33 @@ fn main() {
     println!("load average before: {}", load_average());
     let mut study_times = vec![Vec::with_capacity(runs); binaries.len()];
     let mut start_times = vec![Vec::with_capacity(runs); binaries.len()];
+    let mut study_cpu = vec![children_cpu_s().map(|_| 0.0); binaries.len()];
     for (b, (_, binary)) in binaries.iter().enumerate() {
         // warm-up: page cache, output directory
         let out = scratch.join(format!("b{b}"));
-        run_once(
-            binary,
-            &["study", "--out", out.to_str().expect("utf-8 path")],
-        );
+        let out = out.to_str().expect("utf-8 path");
+        run_once(binary, &["study", "--out", out], &mut None);
     }
     for _ in 0..runs {
         for (b, (_, binary)) in binaries.iter().enumerate() {
             let out = scratch.join(format!("b{b}"));
             let out = out.to_str().expect("utf-8 path");
-            study_times[b].push(run_once(binary, &["study", "--out", out]));
-            start_times[b].push(run_once(binary, &["--version"]));
+            study_times[b].push(run_once(
+                binary,
+                &["study", "--out", out],
+                &mut study_cpu[b],
+            ));
+            start_times[b].push(run_once(binary, &["--version"], &mut None));
         }
     }
     for (b, (name, _)) in binaries.iter().enumerate() {
         report(name, &mut study_times[b]);
+        if let Some(cpu) = study_cpu[b] {
+            println!(
+                "  CPU time (user + system), mean of the runs  {:>7.1} ms",
+                1e3 * cpu / runs as f64
+            );
+        }
         report("  railride --version (process start)", &mut start_times[b]);
     }
     println!("load average after: {}", load_average());

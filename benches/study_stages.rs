@@ -114,16 +114,6 @@ fn stage_optimum(model: &ComfortModel, n_mv: &[Vec<[f64; 3]>], i: &Inputs) -> us
     evaluations
 }
 
-/// The compromise range's columns of the speed basis, laid out for the compromise search.
-#[inline(never)]
-fn stage_compromise_columns<'a>(
-    model: &'a ComfortModel,
-    basis: &'a SpeedBasis,
-) -> SpeedColumns<'a> {
-    let all: Vec<usize> = (0..251).collect();
-    model.speed_columns(basis, &all)
-}
-
 /// One evaluation of the compromise criteria's N_MV table at one damping ratio.
 #[inline(never)]
 fn stage_compromise_evaluation(columns: &SpeedColumns<'_>) {
@@ -216,8 +206,8 @@ fn main() {
         let n_mv = stage_grid(&model, &basis, &i);
         stage_slices(&model, &i);
         let evaluations = stage_optimum(&model, &n_mv, &i);
-        let columns = stage_compromise_columns(&model, &basis);
-        stage_compromise_evaluation(&columns);
+        let all: Vec<usize> = (0..i.speeds.len()).collect();
+        stage_compromise_evaluation(&model.speed_columns(&basis, &all));
         let r = stage_study_run(&model, &i);
         stage_comfort_csv(&r);
         stage_optimum_csv(&r);
@@ -257,10 +247,8 @@ fn main() {
         measure("slices + 753 Brent searches, serial", 10, || {
             stage_optimum(&model, &n_mv, &i)
         });
-        measure("compromise columns (251 speeds)", 20, || {
-            black_box(stage_compromise_columns(&model, &basis));
-        });
-        let columns = stage_compromise_columns(&model, &basis);
+        let all: Vec<usize> = (0..i.speeds.len()).collect();
+        let columns = model.speed_columns(&basis, &all);
         measure("one compromise evaluation (251 speeds)", 20, || {
             stage_compromise_evaluation(&columns)
         });
