@@ -3,8 +3,9 @@
 //!
 //! This layer sits on top of [`model`](crate::model) and [`study`](crate::study) and is the
 //! only part of the library that touches files; the binary stays a thin argument parser.
-//! Every output is built in memory and then written through [`StagedOutput`], so a failure
-//! leaves no complete-looking file behind.
+//! Every output is written through [`StagedOutput`] (built in memory first, or, for a long
+//! ride's `ride.csv`, streamed as it is produced), so a failure leaves no complete-looking
+//! file behind.
 
 pub mod figures;
 mod number;
