@@ -19,4 +19,7 @@ export RAILRIDE_PYTHON="$PWD/$python_venv/bin/python"
 cargo run --release -p fmu-build
 # Plain `cargo test` fuzzes 2,000 call sequences; the README's figure is 100,000.
 export RAILRIDE_FUZZ_CASES="${RAILRIDE_FUZZ_CASES:-100000}"
+# Plain `cargo test` checks a 10 minute ride's memory against a 10 s one's; here an hour's
+# (about 4 s in release, 90 MB of ride.csv in the temporary directory, deleted after).
+export RAILRIDE_RIDE_RSS_LONG_S="${RAILRIDE_RIDE_RSS_LONG_S:-3600}"
 cargo test --workspace --release "$@"

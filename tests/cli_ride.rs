@@ -299,17 +299,20 @@ fn ride_peak_rss_kb(tag: &str, duration: &str) -> u64 {
     peak
 }
 
-/// Memory does not grow with the ride's length: a 10 minute ride (60,000 rows of
-/// ride.csv) peaks within 1.2 x of a 10 s ride. Keeping the time history, as the command
-/// did before it streamed, a 10 minute ride peaked at 26 MB against 6.3 MB for 10 s.
+/// Memory does not grow with the ride's length: a long ride peaks within 1.2 x of a 10 s
+/// ride. The long ride lasts `RAILRIDE_RIDE_RSS_LONG_S` seconds: 600 unless set (60,000
+/// rows of ride.csv, about a second in plain `cargo test`); scripts/test.sh asks for an
+/// hour. Keeping the time history, as the command did before it streamed, a 10 minute
+/// ride peaked at 26 MB and an hour at 132 MB, against 6.5 MB for 10 s.
 #[cfg(target_os = "linux")]
 #[test]
 fn ride_memory_does_not_grow_with_its_length() {
+    let long_s = std::env::var("RAILRIDE_RIDE_RSS_LONG_S").unwrap_or_else(|_| "600".into());
     let short = ride_peak_rss_kb("rss-short", "10");
-    let long = ride_peak_rss_kb("rss-long", "600");
+    let long = ride_peak_rss_kb("rss-long", &long_s);
     assert!(short > 1000, "a plausible reading: {short} kB");
     assert!(
         long as f64 <= 1.2 * short as f64,
-        "10 min: {long} kB, 10 s: {short} kB"
+        "{long_s} s: {long} kB, 10 s: {short} kB"
     );
 }
