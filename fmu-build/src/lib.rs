@@ -12,9 +12,12 @@ use railride::fmi::variables::{
     Binding, Causality, LOG_CATEGORIES, TRACK_SOURCE_TYPE, UNITS, VarType, Variability, Variable,
     guid, table,
 };
+pub mod binaries;
+pub mod cross_check;
 pub mod fmi3;
 pub mod guide;
 pub mod markdown;
+pub mod platform;
 pub mod xml;
 pub mod xml3;
 
