@@ -41,11 +41,24 @@ fn discretisation_matches_closed_form() {
                 g2 / (c - r).powi(2) * (a - 2.0 * b + cc),
             ],
         ];
+        // The closed form is itself inexact where it cancels: a, b and cc each carry up
+        // to 2 ulps (exp_m1 within 1 ulp, which differs between C libraries, and the
+        // division), and a - 2b + cc loses (a + 2b + cc) / |a - 2b + cc| of that, 1.9e7
+        // at ds = 1e-3 (mingw's exp_m1 gives 1.2e-9 there, glibc's less). The
+        // tolerance is 1e-9 plus that rounding bound of the reference.
+        let cancellation = [
+            [1.0, (a + b) / (a - b).abs()],
+            [
+                (a + b) / (a - b).abs(),
+                (a + 2.0 * b + cc) / (a - 2.0 * b + cc).abs(),
+            ],
+        ];
         for i in 0..2 {
             for j in 0..2 {
+                let tolerance = 1e-9 + 2.0 * f64::EPSILON * cancellation[i][j];
                 assert!(
-                    rel(d.noise_covariance[i][j], q[i][j]) < 1e-9,
-                    "ds {ds} Q{i}{j}: {} vs {}",
+                    rel(d.noise_covariance[i][j], q[i][j]) < tolerance,
+                    "ds {ds} Q{i}{j}: {} vs {} (tolerance {tolerance:e})",
                     d.noise_covariance[i][j],
                     q[i][j]
                 );
