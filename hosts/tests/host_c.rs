@@ -10,13 +10,9 @@ mod common;
 use common::*;
 use railride::coach::IntegerParameter;
 use railride::coach::{Input, Observable, Parameter};
-use railride::fmi::variables::{Binding, guid, instantiation_token, table};
+use railride::fmi::variables::{Binding, instantiation_token, table};
 use railride::model::parts::Axle;
 use std::process::Command;
-
-fn vr_of(b: Binding) -> u32 {
-    table().iter().find(|v| v.binding == b).unwrap().vr
-}
 
 #[test]
 fn c_host_under_valgrind_has_no_errors_and_no_leaks() {
@@ -25,23 +21,7 @@ fn c_host_under_valgrind_has_no_errors_and_no_leaks() {
     let exe = dir.join("host");
     compile_c_host("host.c", &exe);
 
-    let first_output = table()
-        .iter()
-        .find(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
-        .unwrap()
-        .vr;
-    let n_outputs = table()
-        .iter()
-        .filter(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
-        .count();
-    let args = [
-        lib.display().to_string(),
-        guid(),
-        vr_of(Binding::Input(Input::AxleHeight(Axle::A1))).to_string(),
-        first_output.to_string(),
-        n_outputs.to_string(),
-        vr_of(Binding::Parameter(Parameter::ZetaC)).to_string(),
-    ];
+    let args = c_host_args(&lib.display().to_string());
     let (stdout, stderr) = run_under_valgrind(&exe, &args);
     eprintln!(
         "{stdout}{}",
@@ -116,12 +96,7 @@ fn the_library_exports_exactly_the_fmi2_and_the_fmi3_functions() {
         .filter_map(|l| l.split_whitespace().nth(2).map(String::from))
         .collect();
     exported.sort();
-    let mut expected: Vec<String> = fmu_functions()
-        .iter()
-        .map(|s| s.to_string())
-        .chain(fmi3_functions())
-        .collect();
-    expected.sort();
+    let expected = fmi_exports_sorted();
     assert_eq!(exported, expected);
     let text = String::from_utf8_lossy(&out.stdout);
     for f in expected.iter() {
@@ -131,70 +106,4 @@ fn the_library_exports_exactly_the_fmi2_and_the_fmi3_functions() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-/// Every function the standard's fmi3Functions.h (fmpy's copy) declares
-/// (`FMI3_Export fmi3XTYPE fmi3X;`), read from the header itself.
-fn fmi3_functions() -> Vec<String> {
-    let header = std::fs::read_to_string(fmpy_dir().join("c-code/fmi3Functions.h")).unwrap();
-    let names: Vec<String> = header
-        .lines()
-        .filter_map(|l| l.trim().strip_prefix("FMI3_Export "))
-        .filter_map(|l| l.split_whitespace().nth(1))
-        .filter_map(|n| n.strip_suffix(';'))
-        .map(String::from)
-        .collect();
-    assert_eq!(names.len(), 75, "fmi3Functions.h declares {names:?}");
-    names
-}
-
-/// The 44 names of the FMI 2.0 standard (common, co-simulation and model exchange
-/// functions).
-fn fmu_functions() -> [&'static str; 44] {
-    [
-        "fmi2GetTypesPlatform",
-        "fmi2GetVersion",
-        "fmi2SetDebugLogging",
-        "fmi2Instantiate",
-        "fmi2FreeInstance",
-        "fmi2SetupExperiment",
-        "fmi2EnterInitializationMode",
-        "fmi2ExitInitializationMode",
-        "fmi2Terminate",
-        "fmi2Reset",
-        "fmi2GetReal",
-        "fmi2GetInteger",
-        "fmi2GetBoolean",
-        "fmi2GetString",
-        "fmi2SetReal",
-        "fmi2SetInteger",
-        "fmi2SetBoolean",
-        "fmi2SetString",
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-        "fmi2GetDirectionalDerivative",
-        "fmi2SetRealInputDerivatives",
-        "fmi2GetRealOutputDerivatives",
-        "fmi2DoStep",
-        "fmi2CancelStep",
-        "fmi2GetStatus",
-        "fmi2GetRealStatus",
-        "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus",
-        "fmi2GetStringStatus",
-        "fmi2EnterEventMode",
-        "fmi2NewDiscreteStates",
-        "fmi2EnterContinuousTimeMode",
-        "fmi2CompletedIntegratorStep",
-        "fmi2SetTime",
-        "fmi2SetContinuousStates",
-        "fmi2GetEventIndicators",
-        "fmi2GetContinuousStates",
-        "fmi2GetDerivatives",
-        "fmi2GetNominalsOfContinuousStates",
-    ]
 }

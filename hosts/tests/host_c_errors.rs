@@ -7,9 +7,6 @@
 mod common;
 
 use common::*;
-use railride::coach::{Input, Observable};
-use railride::fmi::variables::{Binding, Causality, guid, table};
-use railride::model::parts::Axle;
 
 #[test]
 fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
@@ -17,30 +14,7 @@ fn c_error_paths_under_valgrind_have_no_errors_and_no_leaks() {
     let lib = extract("binaries/linux64/railride.so", &dir);
     let exe = dir.join("host_errors");
     compile_c_host("host_errors.c", &exe);
-    let vars = table();
-    let eta = vars
-        .iter()
-        .find(|v| v.binding == Binding::Input(Input::AxleHeight(Axle::A1)))
-        .unwrap()
-        .vr;
-    let output = vars
-        .iter()
-        .find(|v| v.causality == Causality::Output)
-        .unwrap()
-        .vr;
-    // the outputs of the simulator, one after another from the first
-    let n_outputs = vars[output as usize..]
-        .iter()
-        .take_while(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
-        .count();
-    let args = [
-        lib.display().to_string(),
-        guid(),
-        eta.to_string(),
-        output.to_string(),
-        n_outputs.to_string(),
-        vars.len().to_string(),
-    ];
+    let args = c_host_errors_args(&lib.display().to_string());
     let (stdout, stderr) = run_under_valgrind(&exe, &args);
     println!(
         "valgrind (error paths): {}{}",

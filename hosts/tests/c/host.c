@@ -1,14 +1,14 @@
-/* A plain C11 FMI 2.0 co-simulation host for railride (hosts/tests/host_c.rs runs it under
- * valgrind). It includes the official FMI 2.0 headers and the generated railride.h, so
- * the generated declarations must agree with the standard's; it loads the library with
- * dlopen, runs two instances, saves, serializes and restores states, exercises error
- * paths, and checks results: linearity between the instances and bit-identical
- * replays after a restore.
+/* A plain C11 FMI 2.0 co-simulation host for railride (the host tests run it under
+ * valgrind on linux64, and on win64 under wine and aarch64-linux under qemu). It includes
+ * the official FMI 2.0 headers and the generated railride.h, so the generated declarations
+ * must agree with the standard's; it loads the library (library.h), runs two instances,
+ * saves, serializes and restores states, exercises error paths, and checks results:
+ * linearity between the instances and bit-identical replays after a restore. It prints
+ * the outputs' and the serialized state's bits, which must be the same on every platform.
  *
  * usage: host LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS VR_ZETA
  */
 #define _POSIX_C_SOURCE 200809L
-#include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -17,6 +17,8 @@
 
 #include "fmi2Functions.h"
 #include "railride.h"
+
+#include "library.h"
 
 /* The generated declarations have the standard's function types (checked at compile
  * time without referencing the symbols: sizeof does not evaluate its operand). */
@@ -76,8 +78,8 @@ typedef struct {
     fmi2GetDirectionalDerivativeTYPE *GetDirectionalDerivative;
 } Api;
 
-static void *load(void *lib, const char *name) {
-    void *sym = dlsym(lib, name);
+static void *load(library_t lib, const char *name) {
+    void *sym = library_symbol(lib, name);
     CHECK(sym != NULL, "symbol %s is missing", name);
     return sym;
 }
@@ -93,6 +95,47 @@ static void *load(void *lib, const char *name) {
 #define H 1e-3
 
 static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
+
+/* sin from + - * / only: reduction to [-pi/2, pi/2] and its Taylor polynomial to x^15
+ * (error below 1e-9). The C libraries' sin differ in the last bit (glibc's x86_64 FMA
+ * variant, aarch64, mingw), and the inputs must be the same bits on every platform;
+ * the hosts are compiled with -ffp-contract=off, so no multiply-add is fused either. */
+static double portable_sin(double x) {
+    const double pi = 3.141592653589793, two_pi = 6.283185307179586;
+    double q = x / two_pi, r, r2, term, sum;
+    long long n = (long long)(q >= 0.0 ? q + 0.5 : q - 0.5);
+    int i;
+    r = x - two_pi * (double)n;
+    if (r > pi / 2) {
+        r = pi - r;
+    } else if (r < -pi / 2) {
+        r = -pi - r;
+    }
+    r2 = r * r;
+    sum = r;
+    term = r;
+    for (i = 1; i <= 7; i++) {
+        term = -term * r2 / (double)((2 * i) * (2 * i + 1));
+        sum += term;
+    }
+    return sum;
+}
+
+/* FNV-1a of the first n_out outputs of n rows. */
+static uint64_t digest(double (*rows)[N_MAX], int n, size_t n_out) {
+    uint64_t hash = FNV_OFFSET;
+    int k;
+    for (k = 0; k < n; k++) {
+        hash = fnv1a(hash, rows[k], n_out * sizeof rows[k][0]);
+    }
+    return hash;
+}
+
+static void print_digest(const char *what, uint64_t hash) {
+    printf("%s ", what);
+    print_hex64(hash);
+    printf("\n");
+}
 
 static fmi2Component start(const Api *api, const char *name, const char *guid,
                            unsigned vr_eta, double eta0) {
@@ -131,7 +174,7 @@ static void run(const Api *api, fmi2Component c, unsigned vr_eta, unsigned vr_ou
         double t = k * H;
         for (j = 0; j < 4; j++) {
             vr[j] = vr_eta + (unsigned)j;
-            eta[j] = amp * sin(2.0 * 3.141592653589793 * 1.7 * (t - 0.1 * j));
+            eta[j] = amp * portable_sin(2.0 * 3.141592653589793 * 1.7 * (t - 0.1 * j));
         }
         CHECK(api->SetReal(c, vr, 4, eta) == fmi2OK, "set eta at step %d", k);
         CHECK(api->DoStep(c, t, H, fmi2True) == fmi2OK, "step %d", k);
@@ -141,7 +184,7 @@ static void run(const Api *api, fmi2Component c, unsigned vr_eta, unsigned vr_ou
 
 int main(int argc, char **argv) {
     Api api;
-    void *lib;
+    library_t lib;
     const char *guid;
     unsigned vr_eta, vr_out, vr_zeta;
     size_t n_out, i, size = 0;
@@ -172,9 +215,8 @@ int main(int argc, char **argv) {
     if (n_out > N_MAX) {
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    lib = library_open(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
     LOAD(GetVersion, "fmi2GetVersion");
@@ -232,6 +274,14 @@ int main(int argc, char **argv) {
         }
     }
     CHECK(bad == 0, "%d outputs are not linear in the input", bad);
+    print_digest("outputs of a, steps 1-1000:", digest(ya, 1000, n_out));
+    print_digest("outputs of b, steps 1-1000:", digest(yb, 1000, n_out));
+    printf("outputs of a after step 1000:");
+    for (i = 0; i < n_out; i++) {
+        printf(" ");
+        print_hex64(bits_of(ya[999][i]));
+    }
+    printf("\n");
     CHECK(largest > 1e-3, "the carbody does not move (|acc_C| <= %g)", largest);
 
     /* save a, serialize it, continue, restore, replay: bit-identical */
@@ -239,7 +289,10 @@ int main(int argc, char **argv) {
     CHECK(api.SerializedFMUstateSize(a, saved, &size) == fmi2OK && size > 0, "size");
     bytes = malloc(size);
     CHECK(api.SerializeFMUstate(a, saved, bytes, size) == fmi2OK, "serialize");
+    printf("serialized state of a: %lu bytes, ", (unsigned long)size);
+    print_digest("FNV-1a", fnv1a(FNV_OFFSET, bytes, size));
     run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, ya);
+    print_digest("outputs of a, steps 1001-2000:", digest(ya, 1000, n_out));
     CHECK(api.SetFMUstate(a, saved) == fmi2OK, "set state");
     run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, yr);
     CHECK(memcmp(ya, yr, sizeof yr) == 0, "a replay after fmi2SetFMUstate differs");
@@ -283,7 +336,7 @@ int main(int argc, char **argv) {
     api.FreeInstance(a);
     api.FreeInstance(b);
     free(bytes);
-    dlclose(lib);
+    library_close(lib);
     printf("host: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? 0 : 1;
 }

@@ -4,13 +4,15 @@
  * freeing instances and states in the Error state. valgrind must see no invalid access,
  * no uninitialised value and nothing lost.
  *
+ * The host tests run it on linux64 (under valgrind), win64 (wine) and aarch64-linux
+ * (qemu); it prints the bits of the outputs it checks, the same on every platform.
+ *
  * usage: host_errors LIBRARY GUID VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS N_VARS
  *
  * N_OUTPUTS Real outputs from VR_FIRST_OUTPUT are read to check that nothing changed;
  * N_VARS is the number of value references (the first unknown one).
  */
 #define _POSIX_C_SOURCE 200809L
-#include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -19,6 +21,8 @@
 
 #include "fmi2Functions.h"
 #include "railride.h"
+
+#include "library.h"
 
 static int failures = 0;
 static int checks = 0;
@@ -81,7 +85,7 @@ typedef struct {
 
 #define LOAD(field, name)                                                                  \
     do {                                                                                   \
-        void *sym = dlsym(lib, name);                                                      \
+        void *sym = library_symbol(lib, name);                                             \
         CHECK(sym != NULL, "symbol %s is missing", name);                                  \
         memcpy(&api.field, &sym, sizeof api.field);                                        \
     } while (0)
@@ -110,7 +114,7 @@ static fmi2Component running(const Api *api, const char *guid, unsigned vr_eta, 
 }
 
 int main(int argc, char **argv) {
-    void *lib;
+    library_t lib;
     Api api;
     const char *guid;
     unsigned vr_eta, vr_out;
@@ -140,9 +144,8 @@ int main(int argc, char **argv) {
     for (i = 0; i < n_out; i++) {
         vrs[i] = (fmi2ValueReference)(vr_out + i);
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    lib = library_open(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
     LOAD(Instantiate, "fmi2Instantiate");
@@ -196,6 +199,9 @@ int main(int argc, char **argv) {
     CHECK(api.GetFMUstate(c, &saved) == fmi2OK, "save");
     CHECK(api.GetFMUstate(c, &other) == fmi2OK, "save another");
     CHECK(api.GetReal(c, vrs, n_out, before) == fmi2OK, "read");
+    printf("outputs after 100 steps: ");
+    print_hex64(fnv1a(FNV_OFFSET, before, n_out * sizeof before[0]));
+    printf("\n");
     k = errors_logged;
     refused = 0;
 #define REFUSED(call)                                                                      \
@@ -238,6 +244,9 @@ int main(int argc, char **argv) {
     bytes = malloc(size);
     bad = malloc(size + 64);
     CHECK(api.SerializeFMUstate(c, saved, bytes, size) == fmi2OK, "serialize");
+    printf("serialized state: %lu bytes, FNV-1a ", (unsigned long)size);
+    print_hex64(fnv1a(FNV_OFFSET, bytes, size));
+    printf("\n");
     k = errors_logged;
     refused = 0;
     for (len = 0; len < size; len++) {
@@ -304,7 +313,7 @@ int main(int argc, char **argv) {
 
     free(bytes);
     free(bad);
-    dlclose(lib);
+    library_close(lib);
     printf("host_errors: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? 0 : 1;
 }

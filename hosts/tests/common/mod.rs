@@ -137,18 +137,27 @@ pub fn fmpy_dir() -> PathBuf {
 /// Compiles the C host `hosts/tests/c/<source>` into `exe` with `gcc -std=c11 -Wall -Wextra
 /// -Werror -pedantic` against fmpy's official FMI 2.0 headers and include/railride.h.
 pub fn compile_c_host(source: &str, exe: &Path) {
+    compile_c_host_with("gcc", source, exe);
+}
+
+/// [`compile_c_host`] with another C compiler: `x86_64-w64-mingw32-gcc` (win64, no
+/// libdl) or `aarch64-linux-gnu-gcc`. Always `-ffp-contract=off`, so no compiler fuses a
+/// multiply and an add in the host's inputs and every platform computes the same bits.
+pub fn compile_c_host_with(compiler: &str, source: &str, exe: &Path) {
     let headers = fmpy_dir().join("c-code");
     assert!(
         headers.join("fmi2Functions.h").is_file(),
         "fmpy ships no FMI 2.0 headers"
     );
-    let gcc = std::process::Command::new("gcc")
+    let windows = compiler.contains("mingw");
+    let gcc = std::process::Command::new(compiler)
         .args([
             "-std=c11",
             "-Wall",
             "-Wextra",
             "-Werror",
             "-pedantic",
+            "-ffp-contract=off",
             "-g",
             "-O1",
         ])
@@ -159,14 +168,73 @@ pub fn compile_c_host(source: &str, exe: &Path) {
         .arg(hosts_dir().join("tests/c").join(source))
         .arg("-o")
         .arg(exe)
-        .args(["-ldl", "-lm"])
+        .args(if windows {
+            &["-lm"][..]
+        } else {
+            &["-ldl", "-lm"][..]
+        })
         .output()
-        .expect("gcc is installed");
+        .unwrap_or_else(|e| panic!("{compiler} is installed (scripts/platform-deps.sh): {e}"));
     assert!(
         gcc.status.success(),
-        "gcc: {}",
+        "{compiler}: {}",
         String::from_utf8_lossy(&gcc.stderr)
     );
+}
+
+/// The value reference of the variable bound to `b`.
+pub fn vr_of(b: railride::fmi::variables::Binding) -> u32 {
+    railride::fmi::variables::table()
+        .iter()
+        .find(|v| v.binding == b)
+        .unwrap()
+        .vr
+}
+
+/// The arguments of hosts/tests/c/host.c for the library at `lib` (as the host sees its path).
+pub fn c_host_args(lib: &str) -> Vec<String> {
+    use railride::coach::{Input, Observable, Parameter};
+    use railride::fmi::variables::{Binding, guid, table};
+    use railride::model::parts::Axle;
+    let outputs = || {
+        table()
+            .into_iter()
+            .filter(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
+    };
+    vec![
+        lib.to_string(),
+        guid(),
+        vr_of(Binding::Input(Input::AxleHeight(Axle::A1))).to_string(),
+        outputs().next().unwrap().vr.to_string(),
+        outputs().count().to_string(),
+        vr_of(Binding::Parameter(Parameter::ZetaC)).to_string(),
+    ]
+}
+
+/// The arguments of hosts/tests/c/host_errors.c for the library at `lib`.
+pub fn c_host_errors_args(lib: &str) -> Vec<String> {
+    use railride::coach::{Input, Observable};
+    use railride::fmi::variables::{Binding, Causality, guid, table};
+    use railride::model::parts::Axle;
+    let vars = table();
+    let output = vars
+        .iter()
+        .find(|v| v.causality == Causality::Output)
+        .unwrap()
+        .vr;
+    // the outputs of the simulator, one after another from the first
+    let n_outputs = vars[output as usize..]
+        .iter()
+        .take_while(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
+        .count();
+    vec![
+        lib.to_string(),
+        guid(),
+        vr_of(Binding::Input(Input::AxleHeight(Axle::A1))).to_string(),
+        output.to_string(),
+        n_outputs.to_string(),
+        vars.len().to_string(),
+    ]
 }
 
 /// Runs `exe` with `args` under valgrind memcheck and checks that it succeeded, that the
@@ -202,4 +270,81 @@ pub fn run_under_valgrind(exe: &Path, args: &[String]) -> (String, String) {
         );
     }
     (stdout, stderr)
+}
+
+/// The 44 names of the FMI 2.0 standard (common, co-simulation and model exchange
+/// functions).
+pub fn fmi2_functions() -> [&'static str; 44] {
+    [
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2SetDebugLogging",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2GetInteger",
+        "fmi2GetBoolean",
+        "fmi2GetString",
+        "fmi2SetReal",
+        "fmi2SetInteger",
+        "fmi2SetBoolean",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetRealOutputDerivatives",
+        "fmi2DoStep",
+        "fmi2CancelStep",
+        "fmi2GetStatus",
+        "fmi2GetRealStatus",
+        "fmi2GetIntegerStatus",
+        "fmi2GetBooleanStatus",
+        "fmi2GetStringStatus",
+        "fmi2EnterEventMode",
+        "fmi2NewDiscreteStates",
+        "fmi2EnterContinuousTimeMode",
+        "fmi2CompletedIntegratorStep",
+        "fmi2SetTime",
+        "fmi2SetContinuousStates",
+        "fmi2GetEventIndicators",
+        "fmi2GetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2GetNominalsOfContinuousStates",
+    ]
+}
+
+/// Every function the standard's fmi3Functions.h (fmpy's copy) declares
+/// (`FMI3_Export fmi3XTYPE fmi3X;`), read from the header itself.
+pub fn fmi3_functions() -> Vec<String> {
+    let header = std::fs::read_to_string(fmpy_dir().join("c-code/fmi3Functions.h")).unwrap();
+    let names: Vec<String> = header
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("FMI3_Export "))
+        .filter_map(|l| l.split_whitespace().nth(1))
+        .filter_map(|n| n.strip_suffix(';'))
+        .map(String::from)
+        .collect();
+    assert_eq!(names.len(), 75, "fmi3Functions.h declares {names:?}");
+    names
+}
+
+/// Every function the library exports, sorted: the FMI 2.0 and the FMI 3.0 functions.
+pub fn fmi_exports_sorted() -> Vec<String> {
+    let mut names: Vec<String> = fmi2_functions()
+        .iter()
+        .map(|s| s.to_string())
+        .chain(fmi3_functions())
+        .collect();
+    names.sort();
+    names
 }
