@@ -94,8 +94,12 @@ pub fn reference() -> Result<(Vec<String>, Vec<Vec<f64>>)> {
         })
         .collect();
     let vehicle = Vehicle::new(&VehicleParams::default()).map_err(|e| e.to_string())?;
-    let mut sim =
-        Simulator::new(vehicle, start_of(Binding::Parameter(Parameter::ZetaC)), STEP_S).map_err(|e| e.to_string())?;
+    let mut sim = Simulator::new(
+        vehicle,
+        start_of(Binding::Parameter(Parameter::ZetaC)),
+        STEP_S,
+    )
+    .map_err(|e| e.to_string())?;
     let inputs = inputs();
     for (j, eta) in inputs[0].1.iter().enumerate() {
         sim.set_linear_input(j, *eta);
