@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproducibility: rebuilds every platform's library and the FMU from a copy of the
+# Reproducibility: rebuilds every platform's library and both FMUs from a copy of the
 # sources at another path, in a fresh target directory (nothing cached: the native
 # dependencies, the win64 std and the aarch64 dependencies are all compiled again), and
 # compares them byte for byte with what scripts/fmu-all-platforms.sh left in target/.
@@ -9,7 +9,7 @@
 # What makes the bytes independent of the path and the time: workspace sources reach
 # rustc as relative paths; the cross builds remap the cargo home and the std sources
 # (--remap-path-prefix); the PE header gets no link time (ld --no-insert-timestamp); the
-# ELF build ids are hashes of the contents; the FMU's zip entries carry a fixed date; and
+# ELF build ids are hashes of the contents; the FMUs' zip entries carry a fixed date; and
 # the build records name the cargo home and the sysroot instead of spelling them out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,4 +48,4 @@ if [ "$status" -ne 0 ]; then
     echo "check-reproducible: the rebuild differs" >&2
     exit 1
 fi
-echo "check-reproducible: every library and the FMU are byte-identical"
+echo "check-reproducible: every library and both FMUs are byte-identical"

@@ -6,8 +6,8 @@
 use std::path::Path;
 use std::process::Command;
 
-use crate::{FMI2_FUNCTIONS, fmi3};
 use crate::platform::Platform;
+use crate::{FMI2_FUNCTIONS, fmi3};
 
 type Result<T> = std::result::Result<T, String>;
 

@@ -281,15 +281,6 @@ impl CrossToolchain {
         if platform == Platform::X86_64Windows {
             cmd.env("RUSTC_BOOTSTRAP", "1")
                 .arg("-Zbuild-std=std,panic_abort");
-            // The `fmi` crate (a dev-dependency of the host tests, built with the unit
-            // tests) runs bindgen; MinGW's malloc.h wants mm_malloc.h, which clang's
-            // own headers lack here and MinGW's gcc has.
-            if let Some(dir) = gcc_include_dir(platform) {
-                cmd.env(
-                    "BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu",
-                    format!("-idirafter {}", dir.display()),
-                );
-            }
         }
         cmd.args(["--target", platform.rust_target(), "--release"]);
         cmd
@@ -310,16 +301,6 @@ pub fn runner(root: &Path, platform: Platform) -> Vec<String> {
             "/usr/aarch64-linux-gnu".into(),
         ],
     }
-}
-
-/// The C compiler's own header directory (`gcc -print-file-name=include`).
-fn gcc_include_dir(platform: Platform) -> Option<PathBuf> {
-    let out = Command::new(platform.c_compiler())
-        .arg("-print-file-name=include")
-        .output()
-        .ok()?;
-    let dir = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
-    dir.is_dir().then_some(dir)
 }
 
 fn cargo_home() -> PathBuf {

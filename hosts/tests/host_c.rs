@@ -1,17 +1,14 @@
-//! The C hosts (hosts/tests/c/host.c for FMI 2.0, hosts/tests/c/host3.c for FMI 3.0): compiled with
-//! `gcc -std=c11 -Wall -Wextra -Werror -pedantic` against fmpy's official FMI 2.0 and
-//! 3.0 headers and the generated include/railride.h and include/railride_fmi3.h, run on
-//! the library of each packaged FMU under valgrind: no errors, nothing lost. Also
-//! `nm -D`: the library exports exactly the 44 FMI 2.0 functions and the 75 FMI 3.0
-//! functions, and both FMUs carry the same binary.
+//! The C hosts (hosts/tests/c/host.c for FMI 2.0, hosts/tests/c/host3.c for FMI 3.0):
+//! compiled with `gcc -std=c11 -Wall -Wextra -Werror -pedantic` against fmpy's official
+//! FMI 2.0 and 3.0 headers and the generated include/railride.h and
+//! include/railride_fmi3.h, run on the library of each packaged FMU under valgrind: no
+//! errors, nothing lost. Also `nm -D`: the library exports exactly the 44 FMI 2.0
+//! functions and the 75 FMI 3.0 functions, and both FMUs carry the same binary. The same
+//! hosts on the other platforms: host_platforms.rs.
 
 mod common;
 
 use common::*;
-use railride::coach::IntegerParameter;
-use railride::coach::{Input, Observable, Parameter};
-use railride::fmi::variables::{Binding, instantiation_token, table};
-use railride::model::parts::Axle;
 use std::process::Command;
 
 #[test]
@@ -40,22 +37,15 @@ fn fmi3_c_host_under_valgrind_has_no_errors_and_no_leaks() {
     let lib = extract_from(&fmu3_path(), "binaries/x86_64-linux/railride.so", &dir);
     let exe = dir.join("host3");
     compile_c_host("host3.c", &exe);
-    let sim_outputs: Vec<u32> = table()
-        .iter()
-        .filter(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
-        .map(|v| v.vr)
-        .collect();
-    let args = [
-        lib.display().to_string(),
-        instantiation_token(),
-        vr_of(Binding::Input(Input::AxleHeight(Axle::A1))).to_string(),
-        sim_outputs[0].to_string(),
-        sim_outputs.len().to_string(),
-        vr_of(Binding::Parameter(Parameter::ZetaC)).to_string(),
-        vr_of(Binding::Integer(IntegerParameter::TrackSource)).to_string(),
-    ];
+    let args = c_host3_args(&lib.display().to_string());
     let (stdout, stderr) = run_under_valgrind(&exe, &args);
-    assert!(stdout.starts_with("host3: "), "{stdout}");
+    assert!(
+        stdout
+            .lines()
+            .last()
+            .is_some_and(|l| l.starts_with("host3: ")),
+        "{stdout}"
+    );
     eprintln!(
         "{stdout}{}",
         stderr

@@ -1,15 +1,18 @@
-//! Every platform of the FMU (issue 12), after `scripts/fmu-all-platforms.sh`:
+//! Every platform of the FMUs (issue 12), after `scripts/fmu-all-platforms.sh`:
 //!
 //! - railride.fmu carries exactly binaries/linux64/railride.so and
-//!   binaries/win64/railride.dll (FMI 2.0 has no aarch64 folder) and the build record
-//!   documentation/build-info.txt naming each platform's toolchain;
+//!   binaries/win64/railride.dll (FMI 2.0 has no aarch64 folder); railride-fmi3.fmu
+//!   exactly binaries/x86_64-linux/railride.so, binaries/x86_64-windows/railride.dll and
+//!   binaries/aarch64-linux/railride.so, the same bytes as the FMI 2.0 FMU's for the same
+//!   platform; each has the build record documentation/build-info.txt naming each
+//!   platform's toolchain;
 //! - the win64 DLL exports exactly the FMI 2.0 and FMI 3.0 functions and imports only DLLs
-//!   of Windows (no MinGW runtime), and carries no link time; the aarch64 library (in the
-//!   FMI 3.0 FMU only) exports exactly the same functions;
-//! - both C hosts (hosts/tests/c/host.c, host_errors.c), compiled for each platform with
-//!   `-ffp-contract=off`, pass natively, under wine (scripts/wine-run.sh, with the
-//!   test-only ProcessPrng shim) and under qemu-aarch64, and print bit-identical outputs
-//!   and serialized states on all three.
+//!   of Windows (no MinGW runtime), and carries no link time; the aarch64 library exports
+//!   exactly the same functions and needs only the C library, libm, libgcc_s and the loader;
+//! - the C hosts (hosts/tests/c/host.c, host_errors.c for FMI 2.0, host3.c for FMI 3.0),
+//!   compiled for each platform with `-ffp-contract=off`, pass natively, under wine
+//!   (scripts/wine-run.sh, with the test-only ProcessPrng shim) and under qemu-aarch64,
+//!   and print bit-identical outputs and serialized states on all three.
 //!
 //! valgrind runs natively only (host_c.rs, host_c_errors.rs).
 
@@ -19,22 +22,8 @@ use common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The staged library of a platform (target/fmu/platforms/<platform>/).
-fn staged(platform: &str, file: &str) -> PathBuf {
-    let target = std::env::var("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| root().join("target"));
-    let lib = target.join("fmu/platforms").join(platform).join(file);
-    assert!(
-        lib.is_file(),
-        "{} is missing: run scripts/fmu-all-platforms.sh (scripts/test.sh does)",
-        lib.display()
-    );
-    lib
-}
-
-fn fmu_entries() -> Vec<String> {
-    let file = std::fs::File::open(fmu_path()).unwrap();
+fn fmu_entries(fmu: &Path) -> Vec<String> {
+    let file = std::fs::File::open(fmu).unwrap();
     let zip = zip::ZipArchive::new(file).unwrap();
     let mut names: Vec<String> = zip.file_names().map(|n| n.unwrap().into_owned()).collect();
     names.sort();
@@ -56,8 +45,8 @@ fn stdout_of(program: &str, args: &[&str], file: &Path) -> String {
 }
 
 #[test]
-fn the_fmu_has_linux64_and_win64_and_a_build_record_for_each() {
-    let names = fmu_entries();
+fn the_fmi2_fmu_has_linux64_and_win64_and_a_build_record_for_each() {
+    let names = fmu_entries(&fmu_path());
     let binaries: Vec<&String> = names
         .iter()
         .filter(|n| n.starts_with("binaries/"))
@@ -72,14 +61,66 @@ fn the_fmu_has_linux64_and_win64_and_a_build_record_for_each() {
     );
     let dir = scratch("build-info");
     let info = std::fs::read_to_string(extract("documentation/build-info.txt", &dir)).unwrap();
-    for (platform, target, linker) in [
-        ("x86_64-linux", "x86_64-unknown-linux-gnu", "cc"),
+    check_build_record(&info, &["x86_64-linux", "x86_64-windows"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_fmi3_fmu_has_all_three_platforms_with_the_fmi2_fmus_bytes_and_records() {
+    let names = fmu_entries(&fmu3_path());
+    let binaries: Vec<&String> = names
+        .iter()
+        .filter(|n| n.starts_with("binaries/"))
+        .collect();
+    assert_eq!(
+        binaries,
+        [
+            "binaries/aarch64-linux/railride.so",
+            "binaries/x86_64-linux/railride.so",
+            "binaries/x86_64-windows/railride.dll"
+        ],
+        "run scripts/fmu-all-platforms.sh (a plain fmu-build packages x86_64-linux only)"
+    );
+    let dir = scratch("build-info3");
+    for sub in ["2", "3"] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+    }
+    for (two, three) in [
         (
-            "x86_64-windows",
-            "x86_64-pc-windows-gnu",
-            "x86_64-w64-mingw32-gcc",
+            "binaries/linux64/railride.so",
+            "binaries/x86_64-linux/railride.so",
+        ),
+        (
+            "binaries/win64/railride.dll",
+            "binaries/x86_64-windows/railride.dll",
         ),
     ] {
+        let a = std::fs::read(extract(two, &dir.join("2"))).unwrap();
+        let b = std::fs::read(extract_from(&fmu3_path(), three, &dir.join("3"))).unwrap();
+        assert!(a == b, "{two} and {three} differ");
+    }
+    let info = std::fs::read_to_string(extract_from(
+        &fmu3_path(),
+        "documentation/build-info.txt",
+        &dir,
+    ))
+    .unwrap();
+    check_build_record(&info, &["x86_64-linux", "x86_64-windows", "aarch64-linux"]);
+    assert!(info.contains("libstd-rust-web-dev:arm64 1."), "{info}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A build record has a section for each of `platforms` naming its toolchain, and only
+/// those.
+fn check_build_record(info: &str, platforms: &[&str]) {
+    let sections = info.matches("\n[").count() + usize::from(info.starts_with('['));
+    assert_eq!(sections, platforms.len(), "{info}");
+    for platform in platforms {
+        let (target, linker) = match *platform {
+            "x86_64-linux" => ("x86_64-unknown-linux-gnu", "cc"),
+            "x86_64-windows" => ("x86_64-pc-windows-gnu", "x86_64-w64-mingw32-gcc"),
+            _ => ("aarch64-unknown-linux-gnu", "aarch64-linux-gnu-gcc"),
+        };
         let section = info
             .split("\n[")
             .find(|s| {
@@ -92,6 +133,7 @@ fn the_fmu_has_linux64_and_win64_and_a_build_record_for_each() {
             "cargo: cargo 1.",
             "rustflags:",
             "packages:",
+            "sha256: ",
         ] {
             assert!(
                 section.contains(key),
@@ -105,7 +147,6 @@ fn the_fmu_has_linux64_and_win64_and_a_build_record_for_each() {
         );
     }
     assert!(info.contains("--no-insert-timestamp") && info.contains("rust-web-src 1."));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -159,7 +200,8 @@ fn the_win64_dll_exports_exactly_the_fmi_functions_and_imports_only_windows() {
 
 #[test]
 fn the_aarch64_library_exports_exactly_the_fmi_functions() {
-    let lib = staged("aarch64-linux", "railride.so");
+    let dir = scratch("aarch64-lib");
+    let lib = extract_from(&fmu3_path(), "binaries/aarch64-linux/railride.so", &dir);
     let text = stdout_of("aarch64-linux-gnu-nm", &["-D", "--defined-only"], &lib);
     let mut exports: Vec<String> = text
         .lines()
@@ -189,8 +231,14 @@ fn the_aarch64_library_exports_exactly_the_fmi_functions() {
             "needs {n}: {needed:?}"
         );
     }
-    let info = std::fs::read_to_string(lib.with_file_name("build-info.txt")).unwrap();
-    assert!(info.contains("libstd-rust-web-dev:arm64 1."), "{info}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Which FMU a host loads its library from.
+#[derive(Clone, Copy, Debug)]
+enum Fmi {
+    Two,
+    Three,
 }
 
 /// How a host of each platform runs here.
@@ -210,14 +258,20 @@ impl Platform {
         }
     }
 
-    fn library(self, dir: &Path) -> PathBuf {
-        match self {
-            Platform::Linux64 => extract("binaries/linux64/railride.so", dir),
-            Platform::Win64 => extract("binaries/win64/railride.dll", dir),
-            Platform::Aarch64 => {
-                let lib = dir.join("railride.so");
-                std::fs::copy(staged("aarch64-linux", "railride.so"), &lib).unwrap();
-                lib
+    /// The platform's library from the FMU of `fmi` (FMI 2.0 has no aarch64 folder: its
+    /// hosts load the same library from the FMI 3.0 FMU).
+    fn library(self, fmi: Fmi, dir: &Path) -> PathBuf {
+        match (self, fmi) {
+            (Platform::Linux64, Fmi::Two) => extract("binaries/linux64/railride.so", dir),
+            (Platform::Win64, Fmi::Two) => extract("binaries/win64/railride.dll", dir),
+            (Platform::Linux64, Fmi::Three) => {
+                extract_from(&fmu3_path(), "binaries/x86_64-linux/railride.so", dir)
+            }
+            (Platform::Win64, Fmi::Three) => {
+                extract_from(&fmu3_path(), "binaries/x86_64-windows/railride.dll", dir)
+            }
+            (Platform::Aarch64, _) => {
+                extract_from(&fmu3_path(), "binaries/aarch64-linux/railride.so", dir)
             }
         }
     }
@@ -255,14 +309,18 @@ impl Platform {
 }
 
 /// Compiles `source` for every platform, runs it there and returns each stdout.
-fn run_everywhere(source: &str, args_for: fn(&str) -> Vec<String>) -> Vec<(Platform, String)> {
+fn run_everywhere(
+    source: &str,
+    fmi: Fmi,
+    args_for: fn(&str) -> Vec<String>,
+) -> Vec<(Platform, String)> {
     let dir = scratch(source.trim_end_matches(".c"));
     let results = [Platform::Linux64, Platform::Win64, Platform::Aarch64]
         .into_iter()
         .map(|p| {
             let sub = dir.join(format!("{p:?}"));
             std::fs::create_dir_all(&sub).unwrap();
-            let lib = p.library(&sub);
+            let lib = p.library(fmi, &sub);
             let exe = sub.join(match p {
                 Platform::Win64 => "host.exe",
                 _ => "host",
@@ -295,12 +353,18 @@ fn check_identical(results: &[(Platform, String)], digest_lines: usize) {
 
 #[test]
 fn c_host_outputs_are_bit_identical_on_linux64_win64_and_aarch64() {
-    let results = run_everywhere("host.c", c_host_args);
+    let results = run_everywhere("host.c", Fmi::Two, c_host_args);
     check_identical(&results, 5);
 }
 
 #[test]
 fn c_error_paths_pass_with_identical_outputs_on_linux64_win64_and_aarch64() {
-    let results = run_everywhere("host_errors.c", c_host_errors_args);
+    let results = run_everywhere("host_errors.c", Fmi::Two, c_host_errors_args);
     check_identical(&results, 2);
+}
+
+#[test]
+fn fmi3_c_host_outputs_are_bit_identical_on_x86_64_linux_windows_and_aarch64() {
+    let results = run_everywhere("host3.c", Fmi::Three, c_host3_args);
+    check_identical(&results, 6);
 }

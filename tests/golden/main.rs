@@ -43,7 +43,7 @@
 //! optimisation levels here (no FMA contraction, the same libm), so debug and release
 //! builds must both reproduce traces recorded from a release build.
 
-// linux64 only, the one platform the FMU ships for (binaries/linux64), as the other ABI
+// x86_64-linux only, the platform the tests run on (binaries/linux64), as the other ABI
 // tests: the test's logger relies on the x86-64 System V calling convention (fmu.rs).
 #![cfg(all(target_arch = "x86_64", target_os = "linux"))]
 

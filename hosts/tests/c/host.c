@@ -96,47 +96,6 @@ static void *load(library_t lib, const char *name) {
 
 static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 
-/* sin from + - * / only: reduction to [-pi/2, pi/2] and its Taylor polynomial to x^15
- * (error below 1e-9). The C libraries' sin differ in the last bit (glibc's x86_64 FMA
- * variant, aarch64, mingw), and the inputs must be the same bits on every platform;
- * the hosts are compiled with -ffp-contract=off, so no multiply-add is fused either. */
-static double portable_sin(double x) {
-    const double pi = 3.141592653589793, two_pi = 6.283185307179586;
-    double q = x / two_pi, r, r2, term, sum;
-    long long n = (long long)(q >= 0.0 ? q + 0.5 : q - 0.5);
-    int i;
-    r = x - two_pi * (double)n;
-    if (r > pi / 2) {
-        r = pi - r;
-    } else if (r < -pi / 2) {
-        r = -pi - r;
-    }
-    r2 = r * r;
-    sum = r;
-    term = r;
-    for (i = 1; i <= 7; i++) {
-        term = -term * r2 / (double)((2 * i) * (2 * i + 1));
-        sum += term;
-    }
-    return sum;
-}
-
-/* FNV-1a of the first n_out outputs of n rows. */
-static uint64_t digest(double (*rows)[N_MAX], int n, size_t n_out) {
-    uint64_t hash = FNV_OFFSET;
-    int k;
-    for (k = 0; k < n; k++) {
-        hash = fnv1a(hash, rows[k], n_out * sizeof rows[k][0]);
-    }
-    return hash;
-}
-
-static void print_digest(const char *what, uint64_t hash) {
-    printf("%s ", what);
-    print_hex64(hash);
-    printf("\n");
-}
-
 static fmi2Component start(const Api *api, const char *name, const char *guid,
                            unsigned vr_eta, double eta0) {
     fmi2ValueReference vr[4];
@@ -274,8 +233,8 @@ int main(int argc, char **argv) {
         }
     }
     CHECK(bad == 0, "%d outputs are not linear in the input", bad);
-    print_digest("outputs of a, steps 1-1000:", digest(ya, 1000, n_out));
-    print_digest("outputs of b, steps 1-1000:", digest(yb, 1000, n_out));
+    print_digest("outputs of a, steps 1-1000:", digest_rows(ya[0], 1000, N_MAX, n_out));
+    print_digest("outputs of b, steps 1-1000:", digest_rows(yb[0], 1000, N_MAX, n_out));
     printf("outputs of a after step 1000:");
     for (i = 0; i < n_out; i++) {
         printf(" ");
@@ -292,7 +251,7 @@ int main(int argc, char **argv) {
     printf("serialized state of a: %lu bytes, ", (unsigned long)size);
     print_digest("FNV-1a", fnv1a(FNV_OFFSET, bytes, size));
     run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, ya);
-    print_digest("outputs of a, steps 1001-2000:", digest(ya, 1000, n_out));
+    print_digest("outputs of a, steps 1001-2000:", digest_rows(ya[0], 1000, N_MAX, n_out));
     CHECK(api.SetFMUstate(a, saved) == fmi2OK, "set state");
     run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, yr);
     CHECK(memcmp(ya, yr, sizeof yr) == 0, "a replay after fmi2SetFMUstate differs");

@@ -1,16 +1,17 @@
-/* A plain C11 FMI 3.0 Co-Simulation host for railride-fmi3.fmu (tests/host_c.rs runs it
- * under valgrind). It includes the official FMI 3.0 headers and the generated
+/* A plain C11 FMI 3.0 Co-Simulation host for railride-fmi3.fmu (the host tests run it
+ * under valgrind on x86_64-linux, and on x86_64-windows under wine and aarch64-linux
+ * under qemu). It includes the official FMI 3.0 headers and the generated
  * railride_fmi3.h, so the generated declarations must agree with the standard's (the
  * compiler sees both; SAME_TYPE checks each of the 75 functions against its TYPE); it
- * loads the library with dlopen, runs two instances, saves, serializes and restores
+ * loads the library (library.h), runs two instances, saves, serializes and restores
  * states, exercises error paths and the refusals of what railride does not offer, and
  * checks results: linearity between the instances, bit-identical replays after a
- * restore, and that Model Exchange and Scheduled Execution instantiate to NULL.
+ * restore, and that Model Exchange and Scheduled Execution instantiate to NULL. It prints
+ * the outputs' and the serialized state's bits, which must be the same on every platform.
  *
  * usage: host3 LIBRARY TOKEN VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS VR_ZETA VR_SOURCE
  */
 #define _POSIX_C_SOURCE 200809L
-#include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +19,8 @@
 
 #include "fmi3Functions.h"
 #include "railride_fmi3.h"
+
+#include "library.h"
 
 /* The generated declarations have the standard's function types (checked at compile
  * time without referencing the symbols: sizeof does not evaluate its operand). */
@@ -78,8 +81,8 @@ typedef struct {
     fmi3GetContinuousStatesTYPE *GetContinuousStates;
 } Api;
 
-static void *load(void *lib, const char *name) {
-    void *sym = dlsym(lib, name);
+static void *load(library_t lib, const char *name) {
+    void *sym = library_symbol(lib, name);
     CHECK(sym != NULL, "symbol %s is missing", name);
     return sym;
 }
@@ -145,7 +148,7 @@ static void run(const Api *api, fmi3Instance c, unsigned vr_eta, unsigned vr_out
         double t = k * H;
         for (j = 0; j < 4; j++) {
             vr[j] = vr_eta + (unsigned)j;
-            eta[j] = amp * sin(2.0 * 3.141592653589793 * 1.7 * (t - 0.1 * j));
+            eta[j] = amp * portable_sin(2.0 * 3.141592653589793 * 1.7 * (t - 0.1 * j));
         }
         CHECK(api->SetFloat64(c, vr, 4, eta, 4) == fmi3OK, "set eta at step %d", k);
         CHECK(step(api, c, t) == fmi3OK, "step %d", k);
@@ -156,7 +159,7 @@ static void run(const Api *api, fmi3Instance c, unsigned vr_eta, unsigned vr_out
 
 int main(int argc, char **argv) {
     Api api;
-    void *lib;
+    library_t lib;
     const char *token;
     unsigned vr_eta, vr_out, vr_zeta, vr_source;
     size_t n_out, i, size = 0;
@@ -258,9 +261,8 @@ int main(int argc, char **argv) {
     if (n_out > N_MAX) {
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    lib = library_open(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
     LOAD(GetVersion, "fmi3GetVersion");
@@ -325,6 +327,14 @@ int main(int argc, char **argv) {
         }
     }
     CHECK(bad == 0, "%d outputs are not linear in the input", bad);
+    print_digest("outputs of a, steps 1-1000:", digest_rows(ya[0], 1000, N_MAX, n_out));
+    print_digest("outputs of b, steps 1-1000:", digest_rows(yb[0], 1000, N_MAX, n_out));
+    printf("outputs of a after step 1000:");
+    for (i = 0; i < n_out; i++) {
+        printf(" ");
+        print_hex64(bits_of(ya[999][i]));
+    }
+    printf("\n");
     CHECK(largest > 1e-3, "the carbody does not move (|acc_C| <= %g)", largest);
 
     /* the directional and adjoint derivatives of acc_C by eta_1 agree */
@@ -336,6 +346,9 @@ int main(int argc, char **argv) {
         CHECK(api.GetAdjointDerivative(a, &u, 1, &kn, 1, &one, 1, &adj, 1) == fmi3OK,
               "adjoint derivative");
         CHECK(dir == adj && dir != 0.0, "directional %g, adjoint %g", dir, adj);
+        printf("d acc_C / d eta_1: ");
+        print_hex64(bits_of(dir));
+        printf("\n");
     }
 
     /* save a, serialize it, continue, restore, replay: bit-identical */
@@ -343,7 +356,10 @@ int main(int argc, char **argv) {
     CHECK(api.SerializedFMUStateSize(a, saved, &size) == fmi3OK && size > 0, "size");
     bytes = malloc(size);
     CHECK(api.SerializeFMUState(a, saved, bytes, size) == fmi3OK, "serialize");
+    printf("serialized state of a: %lu bytes, ", (unsigned long)size);
+    print_digest("FNV-1a", fnv1a(FNV_OFFSET, bytes, size));
     run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, ya);
+    print_digest("outputs of a, steps 1001-2000:", digest_rows(ya[0], 1000, N_MAX, n_out));
     CHECK(api.SetFMUState(a, saved) == fmi3OK, "set state");
     run(&api, a, vr_eta, vr_out, n_out, 1e-3, 1000, 1000, yr);
     CHECK(memcmp(ya, yr, sizeof yr) == 0, "a replay after fmi3SetFMUState differs");
@@ -401,7 +417,7 @@ int main(int argc, char **argv) {
     api.FreeInstance(a);
     api.FreeInstance(b);
     free(bytes);
-    dlclose(lib);
+    library_close(lib);
     printf("host3: %d checks, %d failed\n", checks, failures);
     return failures == 0 ? 0 : 1;
 }

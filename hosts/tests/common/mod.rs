@@ -237,6 +237,27 @@ pub fn c_host_errors_args(lib: &str) -> Vec<String> {
     ]
 }
 
+/// The arguments of hosts/tests/c/host3.c (FMI 3.0) for the library at `lib`.
+pub fn c_host3_args(lib: &str) -> Vec<String> {
+    use railride::coach::{Input, IntegerParameter, Observable, Parameter};
+    use railride::fmi::variables::{Binding, instantiation_token, table};
+    use railride::model::parts::Axle;
+    let sim_outputs: Vec<u32> = table()
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(Observable::Sim(_))))
+        .map(|v| v.vr)
+        .collect();
+    vec![
+        lib.to_string(),
+        instantiation_token(),
+        vr_of(Binding::Input(Input::AxleHeight(Axle::A1))).to_string(),
+        sim_outputs[0].to_string(),
+        sim_outputs.len().to_string(),
+        vr_of(Binding::Parameter(Parameter::ZetaC)).to_string(),
+        vr_of(Binding::Integer(IntegerParameter::TrackSource)).to_string(),
+    ]
+}
+
 /// Runs `exe` with `args` under valgrind memcheck and checks that it succeeded, that the
 /// host's own closing line says `, 0 failed`, that valgrind saw 0 errors and that nothing
 /// was definitely, indirectly or possibly lost. Returns (stdout, stderr).
