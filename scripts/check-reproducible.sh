@@ -31,6 +31,8 @@ start=$(date +%s)
         cargo run --release -p fmu-build -- --all-platforms >"$copy/build.log" 2>&1) \
     || { tail -40 "$copy/build.log"; exit 1; }
 echo "check-reproducible: rebuilt in $(( $(date +%s) - start )) s"
+# each platform's build from scratch, for BENCHMARKS.md
+grep -E '^fmu-build: |Finished' "$copy/build.log" || true
 status=0
 for file in platforms/x86_64-linux/railride.so platforms/x86_64-windows/railride.dll \
     platforms/aarch64-linux/railride.so platforms/x86_64-linux/build-info.txt \
