@@ -2,8 +2,9 @@
 //! interface: `fmus/2.0/cs/<linux64|win64>/railride/<version>/railride/` with
 //! `railride.fmu`, `railride_in.csv`, `railride_ref.csv`, `railride_ref.opt` and
 //! `ReadMe.txt` (the rules of the FMI cross-check repository; fmpy's
-//! `fmpy.cross_check.validate_vendor_repo` checks them). The `me` folders follow once the
-//! FMU has a Model Exchange interface: [`write`] takes the interfaces to lay out.
+//! `fmpy.cross_check.validate_vendor_repo` checks them). The `me` folders of the FMU's
+//! Model Exchange interface are not written yet: [`write`] takes the interfaces to lay
+//! out.
 //!
 //! The experiment: the FMU with its start values (track source `axles`, 200 km/h,
 //! zeta_c = 0.15) over a single cosine dip of the rail, given to the four axle inputs with

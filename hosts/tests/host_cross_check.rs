@@ -5,8 +5,8 @@
 //! hosts/tests/python/cross_check.py simulates the linux64 FMU with fmpy as a
 //! cross-check importer, writes the result folder, and runs fmpy's validator of vendor
 //! repositories over all of it: no problem, and fmpy's result equals the reference to
-//! rounding. Co-Simulation only: the FMU has no Model Exchange interface yet, so there
-//! are no `me` folders.
+//! rounding. Co-Simulation only: the `me` folders of the FMU's Model Exchange interface
+//! are not written yet.
 
 mod common;
 
