@@ -112,10 +112,18 @@ pub(super) fn reference_rms(vehicle: &Vehicle) -> ([f64; NX], [f64; 3]) {
     (var.map(f64::sqrt), var_w.map(f64::sqrt))
 }
 
-/// The nearest power of ten (1 for zero).
+/// The nearest power of ten (1 for zero), correctly rounded on every platform: 10^k is
+/// exact for k <= 22 and 1 / 10^k one correctly rounded division, whereas `powi` with a
+/// negative exponent is left to the platform's runtime (MinGW's gave 0.010000000000000002
+/// for 10^-2).
 fn power_of_ten(v: f64) -> f64 {
     if v > 0.0 && v.is_finite() {
-        10f64.powi(v.log10().round() as i32)
+        let exponent = v.log10().round() as i32;
+        if exponent >= 0 {
+            10f64.powi(exponent)
+        } else {
+            1.0 / 10f64.powi(-exponent)
+        }
     } else {
         1.0
     }
