@@ -22,7 +22,10 @@
 //!
 //! With `RAILRIDE_BENCH_BEFORE=/path/to/librailride.so` the C ABI lines also run on that
 //! library (an earlier build, e.g. main's), interleaved with this one, so that before
-//! and after come from the same run on the same machine load.
+//! and after come from the same run on the same machine load. A library of another
+//! variable table (before Model Exchange added its states, for one) refuses this build's
+//! GUID: give it its own with `RAILRIDE_BENCH_BEFORE_GUID` (the `guid` attribute of its
+//! modelDescription.xml).
 
 #[path = "common/fmi_api.rs"]
 mod fmi_api;
@@ -480,7 +483,10 @@ fn main() {
     if let Ok(before) = std::env::var("RAILRIDE_BENCH_BEFORE") {
         builds.push(AbiBench {
             label: "BEFORE ",
-            api: Api::load(&fmi_api::library_path(Some(&before))),
+            api: match std::env::var("RAILRIDE_BENCH_BEFORE_GUID") {
+                Ok(guid) => Api::load_with_guid(&fmi_api::library_path(Some(&before)), guid),
+                Err(_) => Api::load(&fmi_api::library_path(Some(&before))),
+            },
         });
     }
     for b in &builds {

@@ -77,6 +77,13 @@ pub fn library_path(path: Option<&str>) -> std::path::PathBuf {
 impl Api {
     /// Loads the library at `path`.
     pub fn load(path: &std::path::Path) -> Api {
+        Self::load_with_guid(path, guid())
+    }
+
+    /// Loads the library at `path` for a model description with `guid` (a library
+    /// built from another variable table, e.g. before Model Exchange added its states,
+    /// refuses this build's GUID).
+    pub fn load_with_guid(path: &std::path::Path, guid: String) -> Api {
         // SAFETY: the library is a railride build; the symbol types are the FMI 2.0
         // signatures it exports.
         unsafe {
@@ -101,7 +108,7 @@ impl Api {
                     step_finished: std::ptr::null_mut(),
                     env: std::ptr::null_mut(),
                 }),
-                guid: CString::new(guid()).unwrap(),
+                guid: CString::new(guid).unwrap(),
             }
         }
     }
@@ -120,7 +127,12 @@ impl Api {
                 0,
             )
         };
-        assert!(!c.is_null());
+        assert!(
+            !c.is_null(),
+            "fmi2Instantiate refused the GUID {:?}: a library of another variable table \
+             needs its own (RAILRIDE_BENCH_BEFORE_GUID, the guid of its modelDescription.xml)",
+            self.guid
+        );
         c
     }
 
