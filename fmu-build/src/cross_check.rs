@@ -3,8 +3,8 @@
 //! `railride.fmu`, `railride_in.csv`, `railride_ref.csv`, `railride_ref.opt` and
 //! `ReadMe.txt` (the rules of the FMI cross-check repository; fmpy's
 //! `fmpy.cross_check.validate_vendor_repo` checks them). The `me` folders of the FMU's
-//! Model Exchange interface are not written yet: [`write`] takes the interfaces to lay
-//! out.
+//! Model Exchange interface are not written yet: [`write()`](fn@write) takes the
+//! interfaces to lay out.
 //!
 //! The experiment: the FMU with its start values (track source `axles`, 200 km/h,
 //! zeta_c = 0.15) over a single cosine dip of the rail, given to the four axle inputs with
@@ -24,16 +24,16 @@ type Result<T> = std::result::Result<T, String>;
 
 /// The model's folder and file name.
 pub const MODEL: &str = "railride";
-/// Communication step [s]: a power of two, so every time of the grid is exact in binary
+/// Communication step \[s\]: a power of two, so every time of the grid is exact in binary
 /// and a master's times agree with the input file's to the bit.
 pub const STEP_S: f64 = 1.0 / 128.0;
-/// End of the experiment [s]: the dip passes in 0.9 s, the carbody settles after.
+/// End of the experiment \[s\]: the dip passes in 0.9 s, the carbody settles after.
 pub const STOP_S: f64 = 4.0;
-/// Depth of the dip [m].
+/// Depth of the dip \[m\].
 pub const DIP_DEPTH_M: f64 = 2e-3;
-/// Length of the dip along the rail [m].
+/// Length of the dip along the rail \[m\].
 pub const DIP_LENGTH_M: f64 = 10.0;
-/// Where the dip starts, ahead of the carbody centre at t = 0 [m]: every axle is still
+/// Where the dip starts, ahead of the carbody centre at t = 0 \[m\]: every axle is still
 /// on level rail at the start, so the run starts at rest.
 pub const DIP_START_M: f64 = 20.0;
 
@@ -51,7 +51,7 @@ impl Interface {
     }
 }
 
-/// The rail height of the dip at rail distance `s_m` [m] (negative: a dip).
+/// The rail height of the dip at rail distance `s_m` \[m\] (negative: a dip).
 pub fn dip_m(s_m: f64) -> f64 {
     let x = (s_m - DIP_START_M) / DIP_LENGTH_M;
     if (0.0..=1.0).contains(&x) {

@@ -288,7 +288,8 @@ impl CrossToolchain {
 }
 
 /// How a program of `platform` runs on this machine: natively, under wine (with the
-/// test-only `bcryptprimitives.dll` shim on its path, see [`wine_env`]) or under qemu.
+/// test-only `bcryptprimitives.dll` shim on its path, which `scripts/wine-run.sh` builds
+/// and puts on `WINEPATH`) or under qemu.
 pub fn runner(root: &Path, platform: Platform) -> Vec<String> {
     match platform {
         Platform::X86_64Linux => vec![],
