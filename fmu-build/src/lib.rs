@@ -34,8 +34,9 @@ pub const MODEL_DESCRIPTION_PATH: &str = "modelDescription/modelDescription.xml"
 /// Checked-in C header, relative to the workspace root.
 pub const HEADER_PATH: &str = "include/railride.h";
 
-/// The FMI 2.0 function names, as exported by the library.
-pub const FMI2_FUNCTIONS: [&str; 34] = [
+/// The FMI 2.0 function names, as exported by the library: the 34 common and
+/// Co-Simulation functions, then the 10 of Model Exchange.
+pub const FMI2_FUNCTIONS: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -70,6 +71,16 @@ pub const FMI2_FUNCTIONS: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 /// The direct dependencies of the outputs and the state derivatives as FMI 2.0 writes
