@@ -12,7 +12,7 @@ use common::abi::{Instance as Instance2, library, vr as vr2};
 use common::abi3::*;
 use railride::coach::{Input, IntegerParameter, Parameter};
 use railride::fmi::variables::{Binding, Causality, table, table_with_time};
-use railride::fmi3::machine::{Function, State};
+use railride::fmi3::machine::{Function, Interface, State};
 use railride::model::parts::{Axle, Bogie};
 use std::ffi::c_int;
 
@@ -134,60 +134,65 @@ fn harmonic_axle_inputs_with_variable_steps_equal_the_fmi2_fmu_bit_for_bit() {
 #[test]
 fn every_function_in_every_reachable_state_follows_the_legality_table() {
     let api = library3();
-    let reachable = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepMode,
-        State::Terminated,
-        State::Error,
-    ];
-    let saver = Instance3::in_state(&api, State::StepMode);
-    let mut saved: I = std::ptr::null_mut();
-    // SAFETY: a live instance and a valid slot.
-    assert_eq!(unsafe { (api.get_state)(saver.c, &mut saved) }, OK);
     let mut cases = 0;
-    for state in reachable {
-        for f in Function::all() {
-            let mut i = Instance3::in_state(&api, state);
-            let status = call3(&mut i, f, saved);
-            let refusal = match f.unsupported() {
-                Some(why) => format!("{}: {why}", f.c_name()),
-                None => format!("{} is not allowed in state {state:?}", f.c_name()),
-            };
-            let refused = i.messages().iter().any(|m| m == &refusal);
-            if f.allowed_in(state) {
-                assert!(
-                    !refused && status == OK,
-                    "{f:?} in {state:?}: status {status}, log {:?}",
-                    i.messages()
-                );
-            } else {
-                assert!(
-                    refused && status == ERROR,
-                    "{f:?} in {state:?}: status {status}, log {:?}",
-                    i.messages()
-                );
+    for interface in [Interface::CoSimulation, Interface::ModelExchange] {
+        let reachable: Vec<State> = State::of(interface)
+            .iter()
+            .copied()
+            .filter(|s| *s != State::Fatal)
+            .collect();
+        // a state saved by the same interface (the other's is refused, tested below)
+        let running = match interface {
+            Interface::CoSimulation => State::StepMode,
+            Interface::ModelExchange => State::EventMode,
+        };
+        let saver = Instance3::in_state_of(&api, interface, running);
+        let mut saved: I = std::ptr::null_mut();
+        // SAFETY: a live instance and a valid slot.
+        assert_eq!(unsafe { (api.get_state)(saver.c, &mut saved) }, OK);
+        for state in reachable {
+            for f in Function::all() {
+                let mut i = Instance3::in_state_of(&api, interface, state);
+                let status = call3(&mut i, f, saved);
+                let refused = f
+                    .refusal(interface, state)
+                    .is_some_and(|why| i.messages().iter().any(|m| m == &why));
+                if f.allowed_in(interface, state) {
+                    assert!(
+                        !refused && status == OK,
+                        "{f:?} in {interface:?} {state:?}: status {status}, log {:?}",
+                        i.messages()
+                    );
+                } else {
+                    assert!(
+                        refused && status == ERROR,
+                        "{f:?} in {interface:?} {state:?}: status {status}, log {:?}",
+                        i.messages()
+                    );
+                }
+                cases += 1;
             }
-            cases += 1;
         }
+        // SAFETY: the state is live and freed once.
+        assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, OK);
+        drop(saver);
     }
-    assert_eq!(cases, 5 * railride::fmi3::machine::N_FUNCTIONS);
-    // SAFETY: the state is live and freed once.
-    assert_eq!(unsafe { (api.free_state)(saver.c, &mut saved) }, OK);
-    drop(saver);
+    // 5 Co-Simulation states, 6 Model Exchange states
+    assert_eq!(cases, 11 * railride::fmi3::machine::N_FUNCTIONS);
 }
 
 #[test]
-fn model_exchange_and_scheduled_execution_instantiate_to_null_with_a_log_line() {
+fn bad_instantiations_and_scheduled_execution_give_null_with_a_log_line() {
     let api = library3();
     let log: Box<Log> = Box::default();
     let env = &*log as *const Log as *mut std::ffi::c_void;
     // SAFETY: valid strings; the logger environment outlives the calls.
     unsafe {
         let t = token().as_ptr();
+        // Model Exchange refuses a wrong token
         let me = (api.instantiate_me)(
             c"m".as_ptr(),
-            t,
+            c"{x}".as_ptr(),
             std::ptr::null(),
             false,
             false,
@@ -274,6 +279,17 @@ fn model_exchange_and_scheduled_execution_instantiate_to_null_with_a_log_line() 
         assert!(!quiet.is_null());
         assert_eq!((api.enter_event_mode)(quiet), ERROR);
         (api.free_instance)(quiet);
+        let quiet_me = (api.instantiate_me)(
+            c"q".as_ptr(),
+            t,
+            null,
+            false,
+            false,
+            std::ptr::null_mut(),
+            None,
+        );
+        assert!(!quiet_me.is_null());
+        (api.free_instance)(quiet_me);
         assert_eq!(
             std::ffi::CStr::from_ptr((api.get_version)())
                 .to_str()
@@ -285,7 +301,8 @@ fn model_exchange_and_scheduled_execution_instantiate_to_null_with_a_log_line() 
     let messages: Vec<&str> = log.iter().map(|(_, _, m)| m.as_str()).collect();
     assert_eq!(messages.len(), 5, "{messages:?}");
     assert!(
-        messages[0].contains("offers Co-Simulation only"),
+        messages[0]
+            .starts_with("fmi3InstantiateModelExchange: instantiationToken {x} does not match"),
         "{}",
         messages[0]
     );
@@ -521,10 +538,10 @@ fn variable_dependencies_are_those_of_the_model_description() {
         std::fs::read_to_string(common::root().join("modelDescription/fmi3/modelDescription.xml"))
             .unwrap();
     let mut listed = 0;
-    for line in md
-        .lines()
-        .filter(|l| l.trim_start().starts_with("<Output "))
-    {
+    for line in md.lines().filter(|l| {
+        let l = l.trim_start();
+        l.starts_with("<Output ") || l.starts_with("<ContinuousStateDerivative ")
+    }) {
         let attr = |name: &str| {
             let start = line
                 .find(&format!("{name}=\""))
@@ -560,7 +577,11 @@ fn variable_dependencies_are_those_of_the_model_description() {
         }
         listed += 1;
     }
-    assert_eq!(listed, outputs().len());
+    assert_eq!(
+        listed,
+        outputs().len() + railride::coach::N_CONTINUOUS_STATES,
+        "every output and state derivative"
+    );
     // a parameter has no dependencies to report
     let zeta = vr3(Binding::Parameter(Parameter::ZetaC));
     let mut n = 0;
@@ -574,7 +595,13 @@ fn time_is_the_independent_variable_and_cannot_be_set() {
     let api = library3();
     let i = Instance3::in_state(&api, State::StepMode);
     let time = vr3(Binding::Time);
-    assert_eq!(time as usize, table_with_time().len() - 1);
+    // after the variables of both interfaces, before the continuous states
+    let common = table()
+        .iter()
+        .filter(|v| v.causality != Causality::Local)
+        .count();
+    assert_eq!(time as usize, common);
+    assert_eq!(table_with_time().len(), table().len() + 1);
     let t = ride(&i, 0.0, 250);
     let mut now = 0.0;
     // SAFETY: a live instance.

@@ -196,7 +196,21 @@ fn value_cases(out: &mut Vec<Case>) {
                 }
             }
             (VarType::Real, Causality::Local) => {
-                unreachable!("the FMI 3.0 Co-Simulation table has no continuous states")
+                // the continuous states and their derivatives (Model Exchange), read-only
+                // through fmi3SetFloat64
+                let expect = if var.name.starts_with("der(") {
+                    "is a state derivative and cannot be set"
+                } else {
+                    "is a continuous state: set it with fmi3SetContinuousStates"
+                };
+                for at in ALL_AT {
+                    out.push(case(
+                        format!("set {}", var.name),
+                        at,
+                        expect,
+                        set_f64(vec![vr], vec![0.0]),
+                    ));
+                }
             }
             (VarType::Real, Causality::Output | Causality::Independent) => {
                 for at in ALL_AT {
@@ -455,7 +469,7 @@ fn reference_cases(out: &mut Vec<Case>) {
         out.push(case(
             "dependencies of a parameter",
             at,
-            "is not an output",
+            "is neither an output nor a state derivative",
             Box::new(move |a, c| {
                 let mut k = 0;
                 unsafe { (a.n_dependencies)(c, zeta, &mut k) }

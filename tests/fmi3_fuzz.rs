@@ -1,7 +1,9 @@
 //! The call-sequence fuzzer for the FMI 3.0 C ABI, as `tests/abi_fuzz.rs` is for FMI
 //! 2.0: random sequences of calls (values of every variable, good and bad, steps good and
 //! at the wrong time, initialization, termination, reset, saved and serialized states,
-//! derivatives, what railride does not offer) on one instance. Every status is predicted
+//! derivatives, what railride does not offer; half the sequences on Model Exchange
+//! instances, with event iteration, time forward, state vectors good and bad, state
+//! derivatives and completed steps) on one instance. Every status is predicted
 //! from the one legality table (`LEGAL`, `UNSUPPORTED`) and the variable table, and every
 //! value read is compared bit for bit with a straight-line reference instance that gets
 //! only the calls predicted to succeed (a refused call must change nothing).
@@ -13,10 +15,11 @@ mod common;
 use common::abi3::*;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use railride::coach::N_CONTINUOUS_STATES as NX;
 use railride::fmi::variables::{
     Binding, Causality, VarType, Variability, Variable, table_with_time,
 };
-use railride::fmi3::machine::{Function, State, UNSUPPORTED};
+use railride::fmi3::machine::{Function, Interface, State, UNSUPPORTED};
 use std::ffi::c_int;
 
 const DEFAULT_SEQUENCES: usize = 400;
@@ -37,6 +40,14 @@ enum Op {
     SerializedRestore,
     Derivatives,
     Unsupported(u8),
+    // Model Exchange (also tried on Co-Simulation instances, which refuse them)
+    EnterEventMode,
+    UpdateDiscreteStates,
+    EnterContinuousTimeMode,
+    SetTime { dt: u8 },
+    SetStates { scale: u8, bad: u8 },
+    StateDerivatives,
+    CompletedIntegratorStep,
 }
 
 fn ops() -> impl Strategy<Value = Op> {
@@ -55,6 +66,13 @@ fn ops() -> impl Strategy<Value = Op> {
         1 => Just(Op::SerializedRestore),
         2 => Just(Op::Derivatives),
         1 => any::<u8>().prop_map(Op::Unsupported),
+        2 => Just(Op::EnterEventMode),
+        2 => Just(Op::UpdateDiscreteStates),
+        2 => Just(Op::EnterContinuousTimeMode),
+        4 => (0u8..4).prop_map(|dt| Op::SetTime { dt }),
+        4 => (any::<u8>(), 0u8..8).prop_map(|(scale, bad)| Op::SetStates { scale, bad }),
+        4 => Just(Op::StateDerivatives),
+        3 => Just(Op::CompletedIntegratorStep),
     ]
 }
 
@@ -82,6 +100,7 @@ fn value(var: &Variable, pick: u8) -> (f64, bool) {
 
 struct Run<'a> {
     api: &'a Api3,
+    interface: Interface,
     vars: Vec<Variable>,
     test: Instance3<'a>,
     reference: Instance3<'a>,
@@ -93,12 +112,13 @@ struct Run<'a> {
 }
 
 impl<'a> Run<'a> {
-    fn new(api: &'a Api3) -> Self {
+    fn new(api: &'a Api3, interface: Interface) -> Self {
         Self {
             api,
+            interface,
             vars: table_with_time(),
-            test: Instance3::new(api),
-            reference: Instance3::new(api),
+            test: Instance3::of(api, interface),
+            reference: Instance3::of(api, interface),
             machine: State::Instantiated,
             reference_machine: State::Instantiated,
             t: 0.0,
@@ -116,7 +136,7 @@ impl<'a> Run<'a> {
     /// Runs `call` on the test instance, checks the status against the prediction
     /// (legal in the state and `valid`), and on success also on the reference.
     fn check(&mut self, f: Function, valid: bool, call: impl Fn(&Api3, I) -> c_int) -> bool {
-        let legal = f.allowed_in(self.machine);
+        let legal = f.allowed_in(self.interface, self.machine);
         let logged = self.test.log.lock().unwrap().len();
         let status = call(self.api, self.test.c);
         let ok = legal && valid;
@@ -152,7 +172,10 @@ impl<'a> Run<'a> {
                 let (x, mut valid) = value(&var, *v);
                 valid &= var.var_type == VarType::Real
                     && matches!(var.causality, Causality::Parameter | Causality::Input)
-                    && (var.variability != Variability::Fixed || self.before_init());
+                    && (var.variability != Variability::Fixed || self.before_init())
+                    // in continuous-time mode only inputs
+                    && (self.machine != State::ContinuousTimeMode
+                        || var.causality == Causality::Input);
                 let vr = var.vr;
                 self.check(Function::SetFloat64, valid, |a, c| unsafe {
                     (a.set_float64)(c, &vr, 1, &x, 1)
@@ -162,7 +185,7 @@ impl<'a> Run<'a> {
                 let var = &self.vars[*pick as usize % n];
                 let (vr, real) = (var.vr, var.var_type == VarType::Real);
                 let (mut x, mut y) = (f64::NAN, f64::NAN);
-                let legal = Function::GetFloat64.allowed_in(self.machine);
+                let legal = Function::GetFloat64.allowed_in(self.interface, self.machine);
                 let status = unsafe { (self.api.get_float64)(self.test.c, &vr, 1, &mut x, 1) };
                 assert_eq!(
                     status == OK,
@@ -172,7 +195,7 @@ impl<'a> Run<'a> {
                 );
                 if status != OK {
                     self.machine = State::Error;
-                } else if Function::GetFloat64.allowed_in(self.reference_machine) {
+                } else if Function::GetFloat64.allowed_in(self.interface, self.reference_machine) {
                     assert_eq!(
                         unsafe { (self.api.get_float64)(self.reference.c, &vr, 1, &mut y, 1) },
                         OK
@@ -220,7 +243,10 @@ impl<'a> Run<'a> {
                 if self.check(Function::ExitInitializationMode, true, |a, c| unsafe {
                     (a.exit)(c)
                 }) {
-                    self.machine = State::StepMode;
+                    self.machine = match self.interface {
+                        Interface::CoSimulation => State::StepMode,
+                        Interface::ModelExchange => State::EventMode,
+                    };
                     self.reference_machine = self.machine;
                 }
             }
@@ -245,7 +271,7 @@ impl<'a> Run<'a> {
                     slots = [p, q];
                 }
                 let (mut p, mut q) = (slots[0], slots[1]);
-                let legal = Function::GetFMUState.allowed_in(self.machine);
+                let legal = Function::GetFMUState.allowed_in(self.interface, self.machine);
                 let status = unsafe { (self.api.get_state)(self.test.c, &mut p) };
                 assert_eq!(status == OK, legal, "GetFMUState in {:?}", self.machine);
                 if legal {
@@ -264,7 +290,7 @@ impl<'a> Run<'a> {
                 };
                 let mut p = p;
                 if matches!(op, Op::SerializedRestore)
-                    && Function::SerializeFMUState.allowed_in(self.machine)
+                    && Function::SerializeFMUState.allowed_in(self.interface, self.machine)
                 {
                     // through the bytes: a deserialized copy restores as the original
                     let mut size = 0;
@@ -311,14 +337,14 @@ impl<'a> Run<'a> {
                             _ => (a.get_output_derivatives)(c, &acc, 1, &1, y, 1),
                         }
                     };
-                    let legal = f.allowed_in(self.machine);
+                    let legal = f.allowed_in(self.interface, self.machine);
                     let status = call(self.api, self.test.c, &mut y[0]);
                     assert_eq!(status == OK, legal, "{f:?} in {:?}", self.machine);
                     if !legal {
                         self.machine = State::Error;
                         return None;
                     }
-                    (f.allowed_in(self.reference_machine)).then(|| {
+                    (f.allowed_in(self.interface, self.reference_machine)).then(|| {
                         assert_eq!(call(self.api, self.reference.c, &mut y[1]), OK);
                         (y[0], y[1])
                     })
@@ -331,6 +357,96 @@ impl<'a> Run<'a> {
                         "derivative differs from the straight line"
                     );
                 }
+            }
+            Op::EnterEventMode => {
+                if self.check(Function::EnterEventMode, true, |a, c| unsafe {
+                    (a.enter_event_mode)(c)
+                }) {
+                    self.machine = State::EventMode;
+                    self.reference_machine = self.machine;
+                }
+            }
+            Op::EnterContinuousTimeMode => {
+                if self.check(Function::EnterContinuousTimeMode, true, |a, c| unsafe {
+                    (a.enter_continuous_time_mode)(c)
+                }) {
+                    self.machine = State::ContinuousTimeMode;
+                    self.reference_machine = self.machine;
+                }
+            }
+            Op::UpdateDiscreteStates => {
+                let next = std::cell::Cell::new([f64::NAN; 2]);
+                let tested = self.test.c;
+                self.check(Function::UpdateDiscreteStates, true, |a, c| {
+                    let mut f = [true; 5];
+                    let mut t = f64::NAN;
+                    let [f0, f1, f2, f3, f4] = &mut f;
+                    let s = unsafe { (a.update_discrete_states)(c, f0, f1, f2, f3, f4, &mut t) };
+                    let mut n = next.get();
+                    n[usize::from(c != tested)] = t;
+                    next.set(n);
+                    s
+                });
+                let [x, r] = next.get();
+                if !x.is_nan() {
+                    assert_eq!(x.to_bits(), r.to_bits(), "next event time");
+                }
+            }
+            Op::SetTime { dt } => {
+                // forward only: a time before the last commit is refused (abi tests)
+                let t = self.t + [0.0, 1e-3, 0.37, 5.2][*dt as usize];
+                if self.check(Function::SetTime, true, |a, c| unsafe {
+                    (a.set_time)(c, t)
+                }) {
+                    self.t = t;
+                }
+            }
+            Op::SetStates { scale, bad } => {
+                let x: Vec<f64> = (0..NX)
+                    .map(|j| 1e-4 * f64::from(*scale) * ((j + 1) as f64).sin())
+                    .collect();
+                let mut x = x;
+                let (n, valid) = match bad {
+                    0 => (NX - 1, false),
+                    1 => {
+                        x[3] = f64::NAN;
+                        (NX, false)
+                    }
+                    _ => (NX, true),
+                };
+                self.check(Function::SetContinuousStates, valid, |a, c| unsafe {
+                    (a.set_continuous_states)(c, x.as_ptr(), n)
+                });
+            }
+            Op::StateDerivatives => {
+                // readable in Error too (for debugging), where the reference may not be
+                let f = Function::GetContinuousStateDerivatives;
+                let legal = f.allowed_in(self.interface, self.machine);
+                let mut d = [[0.0f64; NX]; 2];
+                let status =
+                    unsafe { (self.api.get_derivatives)(self.test.c, d[0].as_mut_ptr(), NX) };
+                assert_eq!(status == OK, legal, "{f:?} in {:?}", self.machine);
+                if !legal {
+                    self.machine = State::Error;
+                } else if f.allowed_in(self.interface, self.reference_machine) {
+                    let status = unsafe {
+                        (self.api.get_derivatives)(self.reference.c, d[1].as_mut_ptr(), NX)
+                    };
+                    assert_eq!(status, OK, "{f:?} on the reference");
+                    for j in 0..NX {
+                        assert_eq!(
+                            d[0][j].to_bits(),
+                            d[1][j].to_bits(),
+                            "derivative {j} differs from the straight line"
+                        );
+                    }
+                }
+            }
+            Op::CompletedIntegratorStep => {
+                self.check(Function::CompletedIntegratorStep, true, |a, c| {
+                    let (mut e, mut t) = (false, true);
+                    unsafe { (a.completed_integrator_step)(c, true, &mut e, &mut t) }
+                });
             }
             Op::Unsupported(k) => {
                 let (f, _) = UNSUPPORTED[*k as usize % UNSUPPORTED.len()];
@@ -392,12 +508,18 @@ fn random_call_sequences_give_legal_statuses_and_the_straight_line_results() {
     };
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let result = runner.run(
-        &(0u8..3, prop::collection::vec(ops(), 1..40)),
-        |(start, tail)| {
+        &(0u8..3, any::<bool>(), prop::collection::vec(ops(), 1..40)),
+        |(start, me, tail)| {
             let seq: Vec<Op> = prefix(start).into_iter().chain(tail).collect();
             calls.fetch_add(seq.len(), std::sync::atomic::Ordering::Relaxed);
             std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                let mut run = Run::new(&api);
+                // half the sequences on Model Exchange instances
+                let interface = if me {
+                    Interface::ModelExchange
+                } else {
+                    Interface::CoSimulation
+                };
+                let mut run = Run::new(&api, interface);
                 for op in &seq {
                     run.apply(op);
                 }

@@ -5,10 +5,10 @@
 
 use railride::coach::DEFAULT_STEP_S;
 use railride::fmi::MODEL_IDENTIFIER;
-use railride::fmi::structure::output_dependencies;
+use railride::fmi::structure::continuous_dependencies;
 use railride::fmi::variables::{
-    Causality, LOG_CATEGORIES, TRACK_SOURCE_TYPE, VarType, fmi3_wording, instantiation_token,
-    table_with_time,
+    Binding, Causality, LOG_CATEGORIES, TRACK_SOURCE_TYPE, VarType, fmi3_wording,
+    instantiation_token, table_with_time,
 };
 
 use crate::xml3::*;
@@ -103,6 +103,14 @@ pub const FUNCTIONS: [&str; 75] = [
 /// The FMI 3.0 model description, as the XML text that goes into the FMU.
 pub fn model_description() -> String {
     let vars = table_with_time();
+    let nominal = crate::nominals();
+    // the value reference of each state, for the `derivative` attributes
+    let state_vr = |slot| {
+        vars.iter()
+            .find(|v| v.binding == Binding::State(slot))
+            .expect("every state is a variable")
+            .vr
+    };
     let bound = |inclusive: bool, x: f64| (inclusive && x.is_finite()).then_some(x);
     let variables = vars
         .iter()
@@ -113,7 +121,12 @@ pub fn model_description() -> String {
             let description = fmi3_wording(&v.description);
             let causality: String = v.causality.as_str().into();
             let variability: String = v.variability.as_str().into();
-            let initial = (v.causality == Causality::Parameter).then(|| "exact".to_string());
+            let initial = match v.causality {
+                Causality::Parameter => Some("exact".to_string()),
+                // the run starts at the static equilibrium, computed at initialization
+                Causality::Local => Some("calculated".to_string()),
+                _ => None,
+            };
             match v.var_type {
                 VarType::Real => Variable::Float64(Float64 {
                     name,
@@ -126,7 +139,15 @@ pub fn model_description() -> String {
                     display_unit: v.display_unit.map(Into::into),
                     min,
                     max,
+                    nominal: match v.binding {
+                        Binding::State(slot) => Some(nominal[slot.index()]),
+                        _ => None,
+                    },
                     start: v.start,
+                    derivative: match v.binding {
+                        Binding::Derivative(slot) => Some(state_vr(slot)),
+                        _ => None,
+                    },
                 }),
                 VarType::Integer => Variable::Int32(Int32 {
                     name,
@@ -152,9 +173,12 @@ pub fn model_description() -> String {
             }
         })
         .collect();
-    let outputs: Vec<Unknown> = output_dependencies(&vars)
-        .into_iter()
-        .map(|(vr, deps)| Unknown {
+    // one ModelStructure for both interfaces: the outputs and the state derivatives
+    // with the inputs and continuous states they depend on directly, as
+    // fmi3GetVariableDependencies gives them
+    let (mut outputs, mut derivatives) = (Vec::new(), Vec::new());
+    for (vr, deps) in continuous_dependencies(&vars) {
+        let unknown = Unknown {
             value_reference: vr,
             dependencies: Some(
                 deps.iter()
@@ -162,14 +186,25 @@ pub fn model_description() -> String {
                     .collect::<Vec<_>>()
                     .join(" "),
             ),
-        })
-        .collect();
-    // Initial values of the outputs depend on inputs and parameters alike (the start is
-    // the static equilibrium): no dependencies attribute, i.e. "on all knowns".
-    let initial = outputs
+        };
+        match vars[vr as usize].binding {
+            Binding::Derivative(_) => derivatives.push(unknown),
+            _ => outputs.push(unknown),
+        }
+    }
+    // Initial values of the outputs, states and derivatives depend on inputs and
+    // parameters alike (the start is the static equilibrium): no dependencies
+    // attribute, i.e. "on all knowns".
+    let initial = vars
         .iter()
-        .map(|u| Unknown {
-            value_reference: u.value_reference,
+        .filter(|v| {
+            matches!(
+                v.binding,
+                Binding::Output(_) | Binding::State(_) | Binding::Derivative(_)
+            )
+        })
+        .map(|v| Unknown {
+            value_reference: v.vr,
             dependencies: None,
         })
         .collect();
@@ -184,6 +219,19 @@ pub fn model_description() -> String {
         license: "MIT OR Apache-2.0".into(),
         generation_tool: "railride fmu-build".into(),
         variable_naming_convention: "structured".into(),
+        model_exchange: ModelExchange {
+            model_identifier: MODEL_IDENTIFIER.into(),
+            needs_execution_tool: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: true,
+            provides_adjoint_derivatives: true,
+            // every completed step commits (the profile's record, the random rail's
+            // horizon)
+            needs_completed_integrator_step: true,
+            provides_evaluate_discrete_states: false,
+        },
         co_simulation: CoSimulation {
             model_identifier: MODEL_IDENTIFIER.into(),
             needs_execution_tool: false,
@@ -231,6 +279,7 @@ pub fn model_description() -> String {
         model_variables: ModelVariables { variables },
         model_structure: ModelStructure {
             outputs,
+            derivatives,
             initial_unknowns: initial,
         },
     };
@@ -245,8 +294,8 @@ pub fn header() -> String {
         "src/fmi3/abi/mod.rs",
         "RAILRIDE_FMI3_H",
         "fmi3Functions.h",
-        "/* railride: FMI 3.0 co-simulation FMU of the vertical ride comfort of a railway\n \
-         * coach. Generated by `cargo run -p fmu-build` (cbindgen) from src/fmi3/abi;\n \
+        "/* railride: FMI 3.0 FMU (co-simulation and model exchange) of the vertical ride\n \
+         * comfort of a railway coach. Generated by `cargo run -p fmu-build` (cbindgen) from src/fmi3/abi;\n \
          * do not edit. The types are the official ones from fmi3Functions.h. */",
     )
 }
@@ -258,7 +307,7 @@ pub fn documentation() -> String {
 <html lang="en"><head><meta charset="utf-8"><title>railride FMU (FMI 3.0)</title>
 <style>body{{font-family:sans-serif;max-width:80em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;vertical-align:top}}</style>
 </head><body>
-<h1>railride {version}: FMI 3.0 co-simulation FMU</h1>
+<h1>railride {version}: FMI 3.0 FMU (Co-Simulation and Model Exchange)</h1>
 <p>Vertical ride comfort of a railway passenger coach: a flexible carbody (bounce, pitch,
 first vertical bending) on two bogies (bounce, pitch), excited by the track irregularity
 under its four axles. The carbody accelerations at the centre C and above the bogie pivots
@@ -299,8 +348,20 @@ parameters: {tunable}; the others can only be set before
 <code>fmi3GetVariableDependencies</code> gives the ModelStructure's dependencies of each
 output. Output derivatives of order 1 are available. FMU states can be saved, restored
 (also into another instance) and serialized ({size} bytes plus the track source's
-state). Not offered, and refused with a log line: Model Exchange and Scheduled Execution
-(their instantiation returns NULL), clocks, Configuration and Event Mode.</p>
+state). Not offered, and refused with a log line: Scheduled Execution (its instantiation
+returns NULL), clocks, Configuration Mode, and Event Mode in Co-Simulation.</p>
+<h2>Model Exchange</h2>
+<p><code>fmi3InstantiateModelExchange</code> gives an instance whose host integrates the 42
+continuous states (<code>states.*</code>, each with its derivative
+<code>der(states.*)</code>): the 14 vehicle states, the 24 of the W<sub>ab</sub> filters,
+the distance travelled and three integrals of a<sub>w</sub><sup>2</sup> over the current
+5 s block. The derivatives are exact (A x + B u of the same system the Co-Simulation
+steps exponentiate), as are the directional and adjoint derivatives of derivatives and
+outputs with respect to states and inputs. There are no event indicators; the block ends
+are time events (<code>nextEventTime</code> of <code>fmi3UpdateDiscreteStates</code>), at
+which the block integrals restart at zero. <code>fmi3ExitInitializationMode</code> enters
+Event Mode; <code>fmi3CompletedIntegratorStep</code> is needed (it commits the track
+sources' history).</p>
 <h2>Logging categories</h2><ul>{cats}</ul>
 <h2>Variables</h2>
 <p>Reals are Float64, <code>track.seed</code> is an Int32, <code>track.source</code> an

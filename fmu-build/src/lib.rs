@@ -104,7 +104,7 @@ fn dependency_indices(vars: &[Variable], keep: fn(Binding) -> bool) -> Vec<xml::
 }
 
 /// The nominals of the default coach's continuous states.
-fn nominals() -> [f64; N_CONTINUOUS_STATES] {
+pub(crate) fn nominals() -> [f64; N_CONTINUOUS_STATES] {
     let mut out = [0.0; N_CONTINUOUS_STATES];
     Coach::new_continuous()
         .nominals(&mut out)

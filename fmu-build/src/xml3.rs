@@ -27,6 +27,8 @@ pub struct FmiModelDescription {
     pub generation_tool: String,
     #[serde(rename = "@variableNamingConvention")]
     pub variable_naming_convention: String,
+    #[serde(rename = "ModelExchange")]
+    pub model_exchange: ModelExchange,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -41,6 +43,29 @@ pub struct FmiModelDescription {
     pub model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
+}
+
+/// `<ModelExchange>` capability flags.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@needsExecutionTool")]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    pub provides_directional_derivatives: bool,
+    #[serde(rename = "@providesAdjointDerivatives")]
+    pub provides_adjoint_derivatives: bool,
+    #[serde(rename = "@needsCompletedIntegratorStep")]
+    pub needs_completed_integrator_step: bool,
+    #[serde(rename = "@providesEvaluateDiscreteStates")]
+    pub provides_evaluate_discrete_states: bool,
 }
 
 /// `<CoSimulation>` capability flags.
@@ -163,8 +188,13 @@ variable!(
         min: Option<f64>,
         #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
         max: Option<f64>,
+        #[serde(rename = "@nominal", default, skip_serializing_if = "Option::is_none")]
+        nominal: Option<f64>,
         #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
         start: Option<f64>,
+        /// The value reference of the state this variable is the derivative of.
+        #[serde(rename = "@derivative", default, skip_serializing_if = "Option::is_none")]
+        derivative: Option<u32>,
     }
 );
 
@@ -195,11 +225,13 @@ variable!(
 pub struct ModelStructure {
     #[serde(rename = "Output")]
     pub outputs: Vec<Unknown>,
+    #[serde(rename = "ContinuousStateDerivative", default)]
+    pub derivatives: Vec<Unknown>,
     #[serde(rename = "InitialUnknown")]
     pub initial_unknowns: Vec<Unknown>,
 }
 
-/// `<Output>` or `<InitialUnknown>`: a value reference and the value references of the
+/// `<Output>`, `<ContinuousStateDerivative>` or `<InitialUnknown>`: a value reference and the value references of the
 /// knowns it depends on (absent: on all of them).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Unknown {

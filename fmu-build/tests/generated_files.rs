@@ -210,18 +210,21 @@ fn fmi3_model_description_has_the_fmi2_variables_with_fmi3_types_and_words() {
     use fmu_build::xml3::{Variable, parse};
     let text = fmu_build::fmi3::model_description();
     let md = parse(&text).unwrap();
-    // every FMI 2.0 variable but the continuous states and their derivatives (FMI 2.0
-    // Model Exchange's, after all the others)
-    let fmi2: Vec<_> = railride::fmi::variables::table()
-        .into_iter()
+    // every FMI 2.0 variable: those of both interfaces with their value references, then
+    // the independent variable time, then the continuous states and their derivatives
+    // (Model Exchange), one value reference above FMI 2.0's
+    let fmi2 = railride::fmi::variables::table();
+    let n_common = fmi2
+        .iter()
         .filter(|v| v.causality != railride::fmi::variables::Causality::Local)
-        .collect();
+        .count();
     let vars = &md.model_variables.variables;
-    // the same variables and value references, then the independent variable time
     assert_eq!(vars.len(), fmi2.len() + 1);
-    for (sv, v) in vars.iter().zip(&fmi2) {
+    let fmi3_of = |k: usize| if k < n_common { k } else { k + 1 };
+    for (k, v) in fmi2.iter().enumerate() {
+        let sv = &vars[fmi3_of(k)];
         assert_eq!(sv.common().name, v.name);
-        assert_eq!(sv.common().value_reference, v.vr);
+        assert_eq!(sv.common().value_reference as usize, fmi3_of(v.vr as usize));
         match (sv, v.var_type) {
             (Variable::Float64(f), VarType::Real) => {
                 assert_eq!(f.unit.as_deref(), Some(v.unit));
@@ -238,62 +241,74 @@ fn fmi3_model_description_has_the_fmi2_variables_with_fmi3_types_and_words() {
             }
             (sv, t) => panic!("{} is {sv:?}, the table says {t:?}", v.name),
         }
+        // a derivative names its state by value reference
+        if let (Variable::Float64(f), Some(state)) = (sv, v.name.strip_prefix("der(")) {
+            let state = state.trim_end_matches(')');
+            let target = f.derivative.expect("a derivative attribute");
+            assert_eq!(vars[target as usize].common().name, state);
+        }
     }
-    match vars.last().unwrap() {
+    match &vars[n_common] {
         Variable::Float64(t) => {
             assert_eq!(
                 (t.name.as_str(), t.causality.as_str()),
                 ("time", "independent")
             );
-            assert_eq!(t.value_reference as usize, fmi2.len());
+            assert_eq!(t.value_reference as usize, n_common);
         }
-        other => panic!("the last variable is {other:?}"),
+        other => panic!("variable {n_common} is {other:?}"),
     }
     // FMI 3.0 words: nothing names an FMI 2.0 function
     assert!(
         !text.contains("fmi2"),
         "the FMI 3.0 description names FMI 2.0 functions"
     );
-    // the ModelStructure lists every output with its dependencies, as the FMI 2.0
-    // description does (value references instead of 1-based indices)
+    // the ModelStructure lists every output and state derivative with the same
+    // dependencies, by name, as the FMI 2.0 description (value references instead of
+    // 1-based indices)
     let two = xml::parse(&model_description()).unwrap();
-    let fmi2_all = railride::fmi::variables::table();
-    assert_eq!(
-        md.model_structure.outputs.len(),
-        two.model_structure.outputs.unknowns.len()
-    );
-    for (o3, o2) in md
-        .model_structure
-        .outputs
-        .iter()
-        .zip(&two.model_structure.outputs.unknowns)
-    {
-        assert_eq!(o3.value_reference as usize + 1, o2.index);
-        let shifted: Vec<String> = o3
-            .dependencies
-            .as_deref()
-            .unwrap()
-            .split_whitespace()
-            .map(|d| (d.parse::<usize>().unwrap() + 1).to_string())
-            .collect();
-        // FMI 2.0's also list the continuous states (Model Exchange), FMI 3.0
-        // Co-Simulation's only the inputs
-        let inputs: Vec<&str> = o2
-            .dependencies
-            .as_deref()
-            .unwrap()
-            .split_whitespace()
-            .filter(|d| {
-                let vr = d.parse::<usize>().unwrap() - 1;
-                fmi2_all[vr].causality != railride::fmi::variables::Causality::Local
-            })
-            .collect();
-        assert_eq!(shifted.join(" "), inputs.join(" "));
+    let name3 = |vr: u32| vars[vr as usize].common().name.to_string();
+    let name2 = |index: usize| fmi2[index - 1].name.clone();
+    let deps3 = |u: &fmu_build::xml3::Unknown| -> Vec<String> {
+        let d = u.dependencies.as_deref().unwrap();
+        d.split_whitespace()
+            .map(|d| name3(d.parse().unwrap()))
+            .collect()
+    };
+    let deps2 = |u: &fmu_build::xml::Unknown| -> Vec<String> {
+        let d = u.dependencies.as_deref().unwrap();
+        d.split_whitespace()
+            .map(|d| name2(d.parse().unwrap()))
+            .collect()
+    };
+    for (three, two) in [
+        (
+            &md.model_structure.outputs,
+            &two.model_structure.outputs.unknowns,
+        ),
+        (
+            &md.model_structure.derivatives,
+            &two.model_structure.derivatives.unknowns,
+        ),
+    ] {
+        assert_eq!(three.len(), two.len());
+        for (u3, u2) in three.iter().zip(two) {
+            assert_eq!(name3(u3.value_reference), name2(u2.index));
+            assert_eq!(deps3(u3), deps2(u2), "{}", name3(u3.value_reference));
+        }
     }
     assert_eq!(
-        md.model_structure.initial_unknowns.len(),
-        md.model_structure.outputs.len()
+        md.model_structure.derivatives.len(),
+        railride::coach::N_CONTINUOUS_STATES
     );
+    // outputs, states and derivatives
+    assert_eq!(
+        md.model_structure.initial_unknowns.len(),
+        md.model_structure.outputs.len() + 2 * railride::coach::N_CONTINUOUS_STATES
+    );
+    let me = &md.model_exchange;
+    assert!(me.needs_completed_integrator_step && !me.provides_evaluate_discrete_states);
+    assert!(me.can_serialize_fmu_state && me.provides_directional_derivatives);
     let cs = &md.co_simulation;
     assert!(cs.can_handle_variable_communication_step_size && !cs.has_event_mode);
     assert!(!cs.provides_intermediate_update && cs.provides_adjoint_derivatives);

@@ -28,5 +28,41 @@ impl std::fmt::Display for FmiError {
     }
 }
 
+/// The interface an instance was created for (FMI 2.0's `fmuType`, FMI 3.0's
+/// instantiation function): both FMI layers have both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Interface {
+    /// Model Exchange: the host integrates the continuous states.
+    ModelExchange,
+    /// Co-Simulation: the FMU steps itself.
+    CoSimulation,
+}
+
+impl Interface {
+    /// The interface that saved `state`: a coach in continuous time saves its continuous
+    /// part.
+    pub(crate) fn of_saved(state: &crate::coach::CoachState) -> Interface {
+        if state.continuous.is_some() {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        }
+    }
+}
+
+/// A saved state restores only into an instance of the interface that saved it: a
+/// Co-Simulation state has no continuous part, a Model Exchange one a committed time
+/// and integrals that a stepping coach has no place for.
+pub(crate) fn same_interface(saved: Interface, this: Interface) -> Result<(), FmiError> {
+    if saved == this {
+        Ok(())
+    } else {
+        Err(FmiError(format!(
+            "serialized FMU state rejected: it was saved by a {saved:?} instance, this is a \
+             {this:?} instance"
+        )))
+    }
+}
+
 /// Model identifier: the name of the shared library and of the FMU.
 pub const MODEL_IDENTIFIER: &str = "railride";

@@ -358,18 +358,19 @@ impl Model {
             }
             return Ok(());
         }
-        let (mut any_output, mut any_derivative) = (false, false);
+        let (mut any_output, mut any_state, mut any_derivative) = (false, false, false);
         for vr in vrs {
             match self.access.get(*vr as usize) {
                 None | Some(Access::Integer) => return Err(self.unreadable_real(names, *vr)),
                 Some(Access::SimOutput(_) | Access::Output(_)) => any_output = true,
                 Some(Access::Derivative(_)) => any_derivative = true,
-                Some(
-                    Access::Parameter { .. } | Access::Input(_) | Access::Time | Access::State(_),
-                ) => {}
+                Some(Access::State(_)) => any_state = true,
+                Some(Access::Parameter { .. } | Access::Input(_) | Access::Time) => {}
             }
         }
-        let y = if any_output {
+        // the outputs bring the coach up to date (in initialization mode the static
+        // equilibrium under the inputs set so far), which the states are read from too
+        let y = if any_output || any_state {
             *self.coach.outputs()?
         } else {
             [0.0; NY]
@@ -577,7 +578,9 @@ impl Model {
     }
 
     /// Exact partial derivatives of outputs with respect to inputs, transposed, times
-    /// `seeds` (v^T J).
+    /// `seeds` (v^T J); for a coach in continuous time also of the state derivatives and
+    /// with respect to the continuous states, a column of J per known (each exact, from
+    /// [`Self::directional_derivative`]).
     pub fn adjoint_derivative(
         &mut self,
         names: &Names,
@@ -586,6 +589,31 @@ impl Model {
         seeds: &[f64],
         out: &mut [f64],
     ) -> Result<(), FmiError> {
+        if self.coach.is_continuous() {
+            if seeds.len() != unknowns.len() || out.len() != knowns.len() {
+                return Err(FmiError(format!(
+                    "{} seeds and {} sensitivities given for {} unknowns and {} knowns",
+                    seeds.len(),
+                    out.len(),
+                    unknowns.len(),
+                    knowns.len()
+                )));
+            }
+            let mut column = vec![0.0; unknowns.len()];
+            let mut sums = vec![0.0; knowns.len()];
+            for (known, sum) in knowns.iter().zip(sums.iter_mut()) {
+                self.directional_derivative(
+                    names,
+                    unknowns,
+                    std::slice::from_ref(known),
+                    &[1.0],
+                    &mut column,
+                )?;
+                *sum = seeds.iter().zip(&column).map(|(v, j)| v * j).sum();
+            }
+            out.copy_from_slice(&sums);
+            return Ok(());
+        }
         let (unknowns, knowns) = self.unknowns_and_knowns(names, unknowns, knowns)?;
         Ok(self
             .coach

@@ -37,7 +37,8 @@ pub fn output_dependencies(vars: &[Variable]) -> Vec<(u32, Vec<u32>)> {
 /// ([`ContinuousDependencies`], with the damping-factor terms and the rail's slope
 /// under the internal sources) and the outputs' feedthrough ([`Dependencies`]). The
 /// FMI 2.0 model description, whose one ModelStructure serves both interfaces, writes
-/// it; a later FMI 3.0 Model Exchange layer answers from it.
+/// it, as does the FMI 3.0 one (both interfaces), and fmi3GetVariableDependencies
+/// answers from it.
 pub fn continuous_dependencies(vars: &[Variable]) -> Vec<(u32, Vec<u32>)> {
     let vehicle = Vehicle::new(&VehicleParams::default()).expect("defaults are valid");
     let zeta = Parameter::ZetaC.default_value();

@@ -359,25 +359,23 @@ fn base_entries() -> Vec<Entry> {
     entries
 }
 
-/// The variables every interface has and, after the last of them, the independent
-/// variable `time` \[s\], which FMI 3.0 hosts expect declared (FMI 2.0 declares none):
-/// the FMI 3.0 Co-Simulation FMU's variables, with the same value references as in
-/// [`table`] for all the others (it has no continuous states).
+/// The variables every interface has, after the last of them the independent variable
+/// `time` \[s\], which FMI 3.0 hosts expect declared (FMI 2.0 declares none), then the
+/// continuous states and their derivatives (Model Exchange): the FMI 3.0 FMU's
+/// variables. All but the states and derivatives have the value references of
+/// [`table`]; those of the states and derivatives are one more than there (after
+/// `time`, which the FMI 3.0 Co-Simulation FMU declared first).
 pub fn table_with_time() -> Vec<Variable> {
-    let mut t = variables(base_entries());
+    let mut entries = base_entries();
     // no unit: the FMI 2.0 model description, which shares UNITS, declares no seconds
-    let time = Entry::new(
+    entries.push(Entry::new(
         Binding::Time,
         "",
         None,
         "Simulation time (the independent variable)",
-    );
-    let first = t.len() as u32;
-    t.extend(variables(vec![time]).into_iter().map(|mut v| {
-        v.vr += first;
-        v
-    }));
-    t
+    ));
+    super::state_vars::push_states_and_derivatives(&mut entries);
+    variables(entries)
 }
 
 fn variables(entries: Vec<Entry>) -> Vec<Variable> {

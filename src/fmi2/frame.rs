@@ -25,11 +25,7 @@ pub(crate) fn lifecycle_of(state: State) -> Lifecycle {
 /// StepInProgress). Returns the interface it was saved by.
 pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State, Interface), FmiError> {
     let (coach, byte) = CoachState::decode(bytes, &STATE_MAGIC)?;
-    let interface = if coach.continuous.is_some() {
-        Interface::ModelExchange
-    } else {
-        Interface::CoSimulation
-    };
+    let interface = Interface::of_saved(&coach);
     let machine = State::from_u8(byte)
         .filter(|s| State::of(interface).contains(s))
         .filter(|s| !matches!(s, State::Error | State::Fatal | State::StepInProgress))
@@ -42,16 +38,4 @@ pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State, Interface), FmiE
     Ok((coach, machine, interface))
 }
 
-/// A saved state restores only into an instance of the interface that saved it: a
-/// Co-Simulation state has no continuous part, a Model Exchange one a committed time
-/// and integrals that a stepping coach has no place for.
-pub(crate) fn same_interface(saved: Interface, this: Interface) -> Result<(), FmiError> {
-    if saved == this {
-        Ok(())
-    } else {
-        Err(FmiError(format!(
-            "serialized FMU state rejected: it was saved by a {saved:?} instance, this is a \
-             {this:?} instance"
-        )))
-    }
-}
+pub(crate) use crate::fmi::same_interface;

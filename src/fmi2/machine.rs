@@ -8,14 +8,7 @@
 //! nowhere in Model Exchange). The C ABI checks every call against it, and tests can
 //! walk all of it.
 
-/// The interface an instance was created for (`fmuType` of fmi2Instantiate).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Interface {
-    /// fmi2ModelExchange: the host integrates the continuous states.
-    ModelExchange,
-    /// fmi2CoSimulation: the FMU steps itself.
-    CoSimulation,
-}
+pub use crate::fmi::Interface;
 
 /// States of an instance (Co-Simulation and Model Exchange).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -2,10 +2,13 @@
 //! ([`crate::coach::state`], the same encoder as FMI 2.0's) with this layer's magic, and
 //! the state machine's state in its state byte, which also says where the coach was in
 //! its life. An FMI 2.0 state is refused by its magic (the state machines differ).
+//! Whether a state is a Model Exchange or a Co-Simulation one is the coach's to say (a
+//! coach in continuous time saves its continuous part); the state byte must be a state
+//! of that interface, and it restores only into an instance of that interface.
 
 use crate::coach::{CoachState, Lifecycle};
 use crate::fmi::FmiError;
-use crate::fmi3::machine::State;
+use crate::fmi3::machine::{Interface, State};
 
 /// Magic bytes at the start of every saved FMI 3.0 state.
 pub const STATE_MAGIC: [u8; 8] = *b"RRFMU3ST";
@@ -20,15 +23,21 @@ pub(crate) fn lifecycle_of(state: State) -> Lifecycle {
 }
 
 /// Checks a serialized FMI 3.0 state: the coach's part and the state machine's byte (a
-/// state can be saved in every state but Error and Fatal).
-pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State), FmiError> {
+/// state can be saved in every state of its interface but Error and Fatal). Returns the
+/// interface it was saved by.
+pub fn decode_state(bytes: &[u8]) -> Result<(CoachState, State, Interface), FmiError> {
     let (coach, byte) = CoachState::decode(bytes, &STATE_MAGIC)?;
+    let interface = Interface::of_saved(&coach);
     let machine = State::from_u8(byte)
+        .filter(|s| State::of(interface).contains(s))
         .filter(|s| !matches!(s, State::Error | State::Fatal))
         .ok_or_else(|| {
             FmiError(format!(
-                "serialized FMU state rejected: state byte {byte} is not a savable state"
+                "serialized FMU state rejected: state byte {byte} is not a savable \
+                 {interface:?} state"
             ))
         })?;
-    Ok((coach, machine))
+    Ok((coach, machine, interface))
 }
+
+pub(crate) use crate::fmi::same_interface;

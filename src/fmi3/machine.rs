@@ -1,16 +1,22 @@
-//! The FMI 3.0 Co-Simulation state machine (FMI 3.0, section 4.2), as data.
+//! The FMI 3.0 state machines of Co-Simulation (FMI 3.0, section 4.2) and Model
+//! Exchange (section 3.2), as data.
 //!
-//! [`LEGAL`] is the one table of which function may be called in which state; the C ABI
-//! checks every call against it, and tests walk all of it. [`UNSUPPORTED`] lists what
-//! railride does not offer, each with the reason the refusal names: those functions are
-//! legal in no state.
+//! [`LEGAL`] is the one table of which function may be called in which state, with a
+//! column for each interface: the two share the states Instantiated,
+//! InitializationMode, Terminated, Error and Fatal, where the same function may be legal
+//! for one and not the other. The C ABI checks every call against it, and tests walk all
+//! of it. [`UNSUPPORTED`] lists what railride offers in neither interface, each with the
+//! reason the refusal names: those functions are legal in no state.
 //!
 //! Only the states a railride instance can be in are here: it has no structural
-//! parameters (no Configuration or Reconfiguration Mode), no Event Mode
-//! (`hasEventMode = false`) and no intermediate update (`providesIntermediateUpdate =
-//! false`), so fmi3ExitInitializationMode leads straight to Step Mode.
+//! parameters (no Configuration or Reconfiguration Mode) and no clocks; a Co-Simulation
+//! instance has no Event Mode (`hasEventMode = false`) and no intermediate update
+//! (`providesIntermediateUpdate = false`), so fmi3ExitInitializationMode leads straight
+//! to Step Mode; a Model Exchange instance goes from there to Event Mode.
 
-/// States of a Co-Simulation instance.
+pub use crate::fmi::Interface;
+
+/// States of an instance (Co-Simulation and Model Exchange; the bytes of saved states).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[repr(u8)]
 pub enum State {
@@ -27,18 +33,40 @@ pub enum State {
     Error = 5,
     /// A call returned fmi3Fatal (an internal failure; only freeing is allowed).
     Fatal = 6,
+    /// Model Exchange: after fmi3ExitInitializationMode or fmi3EnterEventMode.
+    EventMode = 7,
+    /// Model Exchange: after fmi3EnterContinuousTimeMode, while the host integrates.
+    ContinuousTimeMode = 8,
 }
 
 impl State {
     /// Every state, in table column order.
-    pub const ALL: [State; 6] = [
+    pub const ALL: [State; 8] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepMode,
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
+
+    /// The states an instance of `interface` can be in.
+    pub fn of(interface: Interface) -> &'static [State] {
+        match interface {
+            Interface::CoSimulation => &State::ALL[..6],
+            Interface::ModelExchange => &[
+                State::Instantiated,
+                State::InitializationMode,
+                State::EventMode,
+                State::ContinuousTimeMode,
+                State::Terminated,
+                State::Error,
+                State::Fatal,
+            ],
+        }
+    }
 
     /// From the byte of a serialized state.
     pub fn from_u8(b: u8) -> Option<State> {
@@ -144,111 +172,211 @@ const fn set(states: &[State]) -> u16 {
 /// Number of functions in [`LEGAL`].
 pub const N_FUNCTIONS: usize = 71;
 
-const NONE: u16 = 0;
-/// Every state but Fatal.
-const NOT_FATAL: u16 = set(&[
+const NONE: &[State] = &[];
+/// Every Co-Simulation state but Fatal.
+const NOT_FATAL: &[State] = &[
     Instantiated,
     InitializationMode,
     StepMode,
     Terminated,
     Error,
-]);
+];
 /// Where values can be read (in Error for debugging only).
-const READABLE: u16 = set(&[InitializationMode, StepMode, Terminated, Error]);
+const READABLE: &[State] = &[InitializationMode, StepMode, Terminated, Error];
 /// Where values can be set.
-const SETTABLE: u16 = set(&[Instantiated, InitializationMode, StepMode]);
+const SETTABLE: &[State] = &[Instantiated, InitializationMode, StepMode];
 /// Where the instance is sound and alive.
-const LIVE: u16 = set(&[Instantiated, InitializationMode, StepMode, Terminated]);
+const LIVE: &[State] = &[Instantiated, InitializationMode, StepMode, Terminated];
 /// Where partial derivatives exist.
-const DERIVATIVES: u16 = set(&[InitializationMode, StepMode, Terminated]);
+const DERIVATIVES: &[State] = &[InitializationMode, StepMode, Terminated];
 
-/// The legality table: function, then the states in which it may be called.
-/// Deviation from the standard: fmi3FreeInstance is also accepted in Fatal, so that a
-/// host can always release the memory.
-pub const LEGAL: [(Function, u16); N_FUNCTIONS] = [
-    (F::SetDebugLogging, NOT_FATAL),
-    (F::FreeInstance, set(&State::ALL)),
-    (F::EnterInitializationMode, set(&[Instantiated])),
-    (F::ExitInitializationMode, set(&[InitializationMode])),
-    (F::EnterEventMode, NONE),
-    (F::Terminate, set(&[StepMode])),
-    (F::Reset, NOT_FATAL),
-    (F::GetFloat32, READABLE),
-    (F::GetFloat64, READABLE),
-    (F::GetInt8, READABLE),
-    (F::GetUInt8, READABLE),
-    (F::GetInt16, READABLE),
-    (F::GetUInt16, READABLE),
-    (F::GetInt32, READABLE),
-    (F::GetUInt32, READABLE),
-    (F::GetInt64, READABLE),
-    (F::GetUInt64, READABLE),
-    (F::GetBoolean, READABLE),
-    (F::GetString, READABLE),
-    (F::GetBinary, READABLE),
-    (F::GetClock, NONE),
-    (F::SetFloat32, SETTABLE),
-    (F::SetFloat64, SETTABLE),
-    (F::SetInt8, SETTABLE),
-    (F::SetUInt8, SETTABLE),
-    (F::SetInt16, SETTABLE),
-    (F::SetUInt16, SETTABLE),
-    (F::SetInt32, SETTABLE),
-    (F::SetUInt32, SETTABLE),
-    (F::SetInt64, SETTABLE),
-    (F::SetUInt64, SETTABLE),
-    (F::SetBoolean, SETTABLE),
-    (F::SetString, SETTABLE),
-    (F::SetBinary, SETTABLE),
-    (F::SetClock, NONE),
-    (F::GetNumberOfVariableDependencies, LIVE),
-    (F::GetVariableDependencies, LIVE),
-    (F::GetFMUState, LIVE),
-    (F::SetFMUState, NOT_FATAL),
-    (F::FreeFMUState, NOT_FATAL),
-    (F::SerializedFMUStateSize, NOT_FATAL),
-    (F::SerializeFMUState, NOT_FATAL),
-    (F::DeserializeFMUState, NOT_FATAL),
-    (F::GetDirectionalDerivative, DERIVATIVES),
-    (F::GetAdjointDerivative, DERIVATIVES),
-    (F::EnterConfigurationMode, NONE),
-    (F::ExitConfigurationMode, NONE),
-    (F::GetIntervalDecimal, NONE),
-    (F::GetIntervalFraction, NONE),
-    (F::GetShiftDecimal, NONE),
-    (F::GetShiftFraction, NONE),
-    (F::SetIntervalDecimal, NONE),
-    (F::SetIntervalFraction, NONE),
-    (F::SetShiftDecimal, NONE),
-    (F::SetShiftFraction, NONE),
-    (F::EvaluateDiscreteStates, NONE),
-    (F::UpdateDiscreteStates, NONE),
-    (F::EnterContinuousTimeMode, NONE),
-    (F::CompletedIntegratorStep, NONE),
-    (F::SetTime, NONE),
-    (F::SetContinuousStates, NONE),
-    (F::GetContinuousStateDerivatives, NONE),
-    (F::GetEventIndicators, NONE),
-    (F::GetContinuousStates, NONE),
-    (F::GetNominalsOfContinuousStates, NONE),
-    (F::GetNumberOfEventIndicators, NONE),
-    (F::GetNumberOfContinuousStates, NONE),
-    (F::EnterStepMode, NONE),
-    (F::GetOutputDerivatives, set(&[StepMode, Terminated, Error])),
-    (F::DoStep, set(&[StepMode])),
-    (F::ActivateModelPartition, NONE),
+/// Model Exchange: every state but Fatal.
+const ME_NOT_FATAL: &[State] = &[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+/// Model Exchange: where values, states and derivatives can be read.
+const ME_READABLE: &[State] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+];
+/// Model Exchange: where discrete variables (the parameters) can be set.
+const ME_SETTABLE: &[State] = &[Instantiated, InitializationMode, EventMode];
+/// Model Exchange: where the instance is sound and alive.
+const ME_LIVE: &[State] = &[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+];
+/// Model Exchange: where partial derivatives exist.
+const ME_DERIVATIVES: &[State] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+];
+/// Model Exchange: where the integrator's modes are (events and continuous time).
+const ME_RUNNING: &[State] = &[EventMode, ContinuousTimeMode];
+
+/// The states in which a function may be called, for each interface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Legal {
+    /// Co-Simulation states (a bit per [`State`]).
+    pub co_simulation: u16,
+    /// Model Exchange states.
+    pub model_exchange: u16,
+}
+
+const fn both(co_simulation: &[State], model_exchange: &[State]) -> Legal {
+    Legal {
+        co_simulation: set(co_simulation),
+        model_exchange: set(model_exchange),
+    }
+}
+
+const fn cs(states: &[State]) -> Legal {
+    both(states, NONE)
+}
+
+const fn me(states: &[State]) -> Legal {
+    both(NONE, states)
+}
+
+const NOWHERE: Legal = both(NONE, NONE);
+
+/// The legality table: function, then the states in which it may be called in
+/// Co-Simulation (FMI 3.0 section 4.2) and in Model Exchange (section 3.2). Deviation
+/// from the standard, the same for both: fmi3FreeInstance is also accepted in Fatal, so
+/// that a host can always release the memory.
+pub const LEGAL: [(Function, Legal); N_FUNCTIONS] = [
+    (F::SetDebugLogging, both(NOT_FATAL, ME_NOT_FATAL)),
+    (F::FreeInstance, both(&State::ALL, &State::ALL)),
+    (
+        F::EnterInitializationMode,
+        both(&[Instantiated], &[Instantiated]),
+    ),
+    (
+        F::ExitInitializationMode,
+        both(&[InitializationMode], &[InitializationMode]),
+    ),
+    (F::EnterEventMode, me(ME_RUNNING)),
+    (F::Terminate, both(&[StepMode], ME_RUNNING)),
+    (F::Reset, both(NOT_FATAL, ME_NOT_FATAL)),
+    (F::GetFloat32, both(READABLE, ME_READABLE)),
+    (F::GetFloat64, both(READABLE, ME_READABLE)),
+    (F::GetInt8, both(READABLE, ME_READABLE)),
+    (F::GetUInt8, both(READABLE, ME_READABLE)),
+    (F::GetInt16, both(READABLE, ME_READABLE)),
+    (F::GetUInt16, both(READABLE, ME_READABLE)),
+    (F::GetInt32, both(READABLE, ME_READABLE)),
+    (F::GetUInt32, both(READABLE, ME_READABLE)),
+    (F::GetInt64, both(READABLE, ME_READABLE)),
+    (F::GetUInt64, both(READABLE, ME_READABLE)),
+    (F::GetBoolean, both(READABLE, ME_READABLE)),
+    (F::GetString, both(READABLE, ME_READABLE)),
+    (F::GetBinary, both(READABLE, ME_READABLE)),
+    (F::GetClock, NOWHERE),
+    (F::SetFloat32, both(SETTABLE, ME_SETTABLE)),
+    // Model Exchange: in ContinuousTimeMode only continuous inputs (the model checks
+    // which variables may be set in which state)
+    (
+        F::SetFloat64,
+        both(
+            SETTABLE,
+            &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+            ],
+        ),
+    ),
+    (F::SetInt8, both(SETTABLE, ME_SETTABLE)),
+    (F::SetUInt8, both(SETTABLE, ME_SETTABLE)),
+    (F::SetInt16, both(SETTABLE, ME_SETTABLE)),
+    (F::SetUInt16, both(SETTABLE, ME_SETTABLE)),
+    (F::SetInt32, both(SETTABLE, ME_SETTABLE)),
+    (F::SetUInt32, both(SETTABLE, ME_SETTABLE)),
+    (F::SetInt64, both(SETTABLE, ME_SETTABLE)),
+    (F::SetUInt64, both(SETTABLE, ME_SETTABLE)),
+    (F::SetBoolean, both(SETTABLE, ME_SETTABLE)),
+    (F::SetString, both(SETTABLE, ME_SETTABLE)),
+    (F::SetBinary, both(SETTABLE, ME_SETTABLE)),
+    (F::SetClock, NOWHERE),
+    (F::GetNumberOfVariableDependencies, both(LIVE, ME_LIVE)),
+    (F::GetVariableDependencies, both(LIVE, ME_LIVE)),
+    (F::GetFMUState, both(LIVE, ME_LIVE)),
+    (F::SetFMUState, both(NOT_FATAL, ME_NOT_FATAL)),
+    (F::FreeFMUState, both(NOT_FATAL, ME_NOT_FATAL)),
+    (F::SerializedFMUStateSize, both(NOT_FATAL, ME_NOT_FATAL)),
+    (F::SerializeFMUState, both(NOT_FATAL, ME_NOT_FATAL)),
+    (F::DeserializeFMUState, both(NOT_FATAL, ME_NOT_FATAL)),
+    (
+        F::GetDirectionalDerivative,
+        both(DERIVATIVES, ME_DERIVATIVES),
+    ),
+    (F::GetAdjointDerivative, both(DERIVATIVES, ME_DERIVATIVES)),
+    (F::EnterConfigurationMode, NOWHERE),
+    (F::ExitConfigurationMode, NOWHERE),
+    (F::GetIntervalDecimal, NOWHERE),
+    (F::GetIntervalFraction, NOWHERE),
+    (F::GetShiftDecimal, NOWHERE),
+    (F::GetShiftFraction, NOWHERE),
+    (F::SetIntervalDecimal, NOWHERE),
+    (F::SetIntervalFraction, NOWHERE),
+    (F::SetShiftDecimal, NOWHERE),
+    (F::SetShiftFraction, NOWHERE),
+    (F::EvaluateDiscreteStates, NOWHERE),
+    (F::UpdateDiscreteStates, me(&[EventMode])),
+    (F::EnterContinuousTimeMode, me(&[EventMode])),
+    (F::CompletedIntegratorStep, me(&[ContinuousTimeMode])),
+    (F::SetTime, me(ME_RUNNING)),
+    (F::SetContinuousStates, me(&[ContinuousTimeMode])),
+    // as FMI 2.0's fmi2GetDerivatives: not in InitializationMode (the inputs and
+    // parameters set there are not yet consistent)
+    (
+        F::GetContinuousStateDerivatives,
+        me(&[EventMode, ContinuousTimeMode, Terminated, Error]),
+    ),
+    (F::GetEventIndicators, me(ME_READABLE)),
+    (F::GetContinuousStates, me(ME_READABLE)),
+    // as FMI 2.0's: before InitializationMode (for the solver's set-up) and after it,
+    // not during it (where the vehicle parameters they depend on may change)
+    (
+        F::GetNominalsOfContinuousStates,
+        me(&[
+            Instantiated,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ]),
+    ),
+    // the sizes are constants: from instantiation on
+    (F::GetNumberOfEventIndicators, me(ME_NOT_FATAL)),
+    (F::GetNumberOfContinuousStates, me(ME_NOT_FATAL)),
+    (F::EnterStepMode, NOWHERE),
+    (F::GetOutputDerivatives, cs(&[StepMode, Terminated, Error])),
+    (F::DoStep, cs(&[StepMode])),
+    (F::ActivateModelPartition, NOWHERE),
 ];
 
 const NO_CLOCKS: &str = "railride has no clocks";
-const NO_EVENT_MODE: &str = "railride has no Event Mode (hasEventMode = false): fmi3ExitInitializationMode enters Step Mode";
 const NO_CONFIGURATION: &str =
     "railride has no structural parameters, so there is no Configuration Mode";
-const NO_MODEL_EXCHANGE: &str = "this is a Model Exchange function: railride-fmi3.fmu offers \
-                                 Co-Simulation only (fmi3InstantiateModelExchange returns NULL)";
 
-/// What railride does not offer, with the reason a refusal names (legal in no state).
-pub const UNSUPPORTED: [(Function, &str); 27] = [
-    (F::EnterEventMode, NO_EVENT_MODE),
+/// What railride offers in neither interface, with the reason a refusal names (legal in
+/// no state).
+pub const UNSUPPORTED: [(Function, &str); 15] = [
     (F::GetClock, NO_CLOCKS),
     (F::SetClock, NO_CLOCKS),
     (F::EnterConfigurationMode, NO_CONFIGURATION),
@@ -261,19 +389,15 @@ pub const UNSUPPORTED: [(Function, &str); 27] = [
     (F::SetIntervalFraction, NO_CLOCKS),
     (F::SetShiftDecimal, NO_CLOCKS),
     (F::SetShiftFraction, NO_CLOCKS),
-    (F::EvaluateDiscreteStates, NO_EVENT_MODE),
-    (F::UpdateDiscreteStates, NO_EVENT_MODE),
-    (F::EnterContinuousTimeMode, NO_MODEL_EXCHANGE),
-    (F::CompletedIntegratorStep, NO_MODEL_EXCHANGE),
-    (F::SetTime, NO_MODEL_EXCHANGE),
-    (F::SetContinuousStates, NO_MODEL_EXCHANGE),
-    (F::GetContinuousStateDerivatives, NO_MODEL_EXCHANGE),
-    (F::GetEventIndicators, NO_MODEL_EXCHANGE),
-    (F::GetContinuousStates, NO_MODEL_EXCHANGE),
-    (F::GetNominalsOfContinuousStates, NO_MODEL_EXCHANGE),
-    (F::GetNumberOfEventIndicators, NO_MODEL_EXCHANGE),
-    (F::GetNumberOfContinuousStates, NO_MODEL_EXCHANGE),
-    (F::EnterStepMode, NO_EVENT_MODE),
+    (
+        F::EvaluateDiscreteStates,
+        "railride has no clocks, so no discrete states to evaluate outside Event Mode",
+    ),
+    (
+        F::EnterStepMode,
+        "railride's Co-Simulation has no Event Mode (hasEventMode = false): \
+         fmi3ExitInitializationMode enters Step Mode",
+    ),
     (
         F::ActivateModelPartition,
         "railride offers no Scheduled Execution (fmi3InstantiateScheduledExecution returns NULL)",
@@ -281,20 +405,48 @@ pub const UNSUPPORTED: [(Function, &str); 27] = [
 ];
 
 impl Function {
-    /// Whether the function may be called in `state`.
-    pub fn allowed_in(self, state: State) -> bool {
+    /// Whether the function may be called in `state` by an instance of `interface`.
+    pub fn allowed_in(self, interface: Interface, state: State) -> bool {
         // LEGAL lists the functions in declaration order (checked by a test)
-        let (f, bits) = LEGAL[self as usize];
+        let (f, legal) = LEGAL[self as usize];
         debug_assert_eq!(f, self);
+        let bits = match interface {
+            Interface::CoSimulation => legal.co_simulation,
+            Interface::ModelExchange => legal.model_exchange,
+        };
         bits & state.bit() != 0
     }
 
-    /// Why railride does not offer the function, if it does not.
+    /// Whether the function belongs to `interface` at all (is legal in some state).
+    pub fn belongs_to(self, interface: Interface) -> bool {
+        State::ALL.iter().any(|s| self.allowed_in(interface, *s))
+    }
+
+    /// Why railride does not offer the function, if it offers it in neither interface.
     pub fn unsupported(self) -> Option<&'static str> {
         UNSUPPORTED
             .iter()
             .find(|(f, _)| *f == self)
             .map(|(_, why)| *why)
+    }
+
+    /// Why an instance of `interface` in `state` refuses the function, if it does.
+    pub fn refusal(self, interface: Interface, state: State) -> Option<String> {
+        if self.allowed_in(interface, state) {
+            return None;
+        }
+        let name = self.c_name();
+        Some(if let Some(why) = self.unsupported() {
+            format!("{name}: {why}")
+        } else if !self.belongs_to(interface) {
+            let other = match interface {
+                Interface::CoSimulation => Interface::ModelExchange,
+                Interface::ModelExchange => Interface::CoSimulation,
+            };
+            format!("{name} is a {other:?} function: this is a {interface:?} instance")
+        } else {
+            format!("{name} is not allowed in state {state:?}")
+        })
     }
 
     /// The C name.
@@ -312,6 +464,9 @@ impl Function {
 mod tests {
     use super::*;
 
+    const CS: Interface = Interface::CoSimulation;
+    const ME: Interface = Interface::ModelExchange;
+
     #[test]
     fn every_function_is_in_the_table_once() {
         let all = Function::all();
@@ -319,18 +474,44 @@ mod tests {
             assert!(!all[i + 1..].contains(f));
             assert_eq!(*f as usize, i, "LEGAL follows the declaration order");
         }
-        assert!(Function::DoStep.allowed_in(StepMode));
-        assert!(!Function::DoStep.allowed_in(InitializationMode));
-        assert!(Function::FreeInstance.allowed_in(Fatal));
-        assert!(!Function::GetFloat64.allowed_in(Fatal));
+        assert!(Function::DoStep.allowed_in(CS, StepMode));
+        assert!(!Function::DoStep.allowed_in(CS, InitializationMode));
+        assert!(!Function::DoStep.allowed_in(ME, EventMode));
+        assert!(Function::FreeInstance.allowed_in(CS, Fatal));
+        assert!(Function::FreeInstance.allowed_in(ME, Fatal));
+        assert!(!Function::GetFloat64.allowed_in(CS, Fatal));
+        assert!(Function::SetContinuousStates.allowed_in(ME, ContinuousTimeMode));
+        assert!(!Function::SetContinuousStates.allowed_in(ME, EventMode));
         assert_eq!(State::from_u8(3), Some(StepMode));
+        assert_eq!(State::from_u8(8), Some(ContinuousTimeMode));
         assert_eq!(State::from_u8(0), None);
     }
 
     #[test]
     fn exactly_the_unsupported_functions_are_legal_nowhere() {
-        for (f, bits) in LEGAL {
-            assert_eq!(bits == NONE, f.unsupported().is_some(), "{f:?}");
+        for (f, _) in LEGAL {
+            let nowhere = !f.belongs_to(CS) && !f.belongs_to(ME);
+            assert_eq!(nowhere, f.unsupported().is_some(), "{f:?}");
         }
+    }
+
+    #[test]
+    fn each_interface_stays_within_its_own_states() {
+        for f in Function::all() {
+            for interface in [CS, ME] {
+                for s in State::ALL {
+                    if f.allowed_in(interface, s) {
+                        assert!(
+                            State::of(interface).contains(&s),
+                            "{f:?} {interface:?} {s:?}"
+                        );
+                    }
+                }
+            }
+        }
+        let why = Function::DoStep.refusal(ME, EventMode).unwrap();
+        assert!(why.contains("CoSimulation function"), "{why}");
+        let why = Function::GetClock.refusal(ME, EventMode).unwrap();
+        assert!(why.contains("no clocks"), "{why}");
     }
 }

@@ -4,17 +4,18 @@
 //! Int64 for the Enumeration `track.source`, as FMI 3.0 accesses enumerations), the
 //! independent variable `time` (after the others: value references are the FMI 2.0
 //! FMU's), the variable dependencies of its ModelStructure and its framing of saved states
-//! (`fmi3/frame.rs`).
+//! (`fmi3/frame.rs`). A Model Exchange model is the same dispatch on a coach in
+//! continuous time, as FMI 2.0 Model Exchange's: states, derivatives, time events.
 
 use std::sync::OnceLock;
 
-use crate::coach::{Coach, Frame};
+use crate::coach::{Coach, EventUpdate, Frame};
 use crate::fmi::FmiError;
 use crate::fmi::model::{Model as Shared, Names, TypeNames};
-use crate::fmi::structure::output_dependencies;
+use crate::fmi::structure::continuous_dependencies;
 use crate::fmi::variables::{VarType, table_with_time};
-use crate::fmi3::frame::{STATE_MAGIC, decode_state, lifecycle_of};
-use crate::fmi3::machine::State;
+use crate::fmi3::frame::{STATE_MAGIC, decode_state, lifecycle_of, same_interface};
+use crate::fmi3::machine::{Interface, State};
 
 /// How FMI 3.0 messages name functions and types.
 pub const NAMES: Names = Names {
@@ -44,8 +45,8 @@ pub const NAMES: Names = Names {
 #[derive(Debug, Clone)]
 pub struct Model {
     shared: Shared,
-    /// The outputs' dependencies, as the model description lists them (built when first
-    /// asked for).
+    /// The outputs' and state derivatives' dependencies, as the model description lists
+    /// them (built when first asked for).
     dependencies: OnceLock<Vec<(u32, Vec<u32>)>>,
 }
 
@@ -63,9 +64,29 @@ fn before_init(state: State) -> bool {
 }
 
 impl Model {
-    /// The model with every variable at its start value.
+    /// The model with every variable at its start value (Co-Simulation).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The model of an instance of `interface`, every variable at its start value.
+    pub fn of(interface: Interface) -> Self {
+        match interface {
+            Interface::CoSimulation => Self::new(),
+            Interface::ModelExchange => Self {
+                shared: Shared::continuous_with_table(table_with_time()),
+                dependencies: OnceLock::new(),
+            },
+        }
+    }
+
+    /// The interface this model serves.
+    pub fn interface(&self) -> Interface {
+        if self.shared.is_continuous() {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        }
     }
 
     /// The coach.
@@ -73,13 +94,17 @@ impl Model {
         self.shared.coach()
     }
 
-    /// fmi3SetFloat64 in `state`: every value is checked before any is stored.
+    /// fmi3SetFloat64 in `state`: every value is checked before any is stored; in
+    /// continuous-time mode only inputs.
     pub fn set_float64(
         &mut self,
         state: State,
         vrs: &[u32],
         values: &[f64],
     ) -> Result<(), FmiError> {
+        if state == State::ContinuousTimeMode {
+            self.shared.check_only_inputs(&NAMES, vrs)?;
+        }
         self.shared
             .set_reals(&NAMES, before_init(state), vrs, values)
     }
@@ -173,18 +198,24 @@ impl Model {
             .adjoint_derivative(&NAMES, unknowns, knowns, seeds, out)
     }
 
-    /// The inputs output `vr` depends on directly (its `<Output dependencies>` in the
-    /// model description); only outputs have dependencies to report.
+    /// The knowns (inputs and continuous states) output or state derivative `vr`
+    /// depends on directly (its `<Output>` or `<ContinuousStateDerivative>` in the model
+    /// description, which serves both interfaces); only these have dependencies to
+    /// report.
     pub fn dependencies(&self, vr: u32) -> Result<&[u32], FmiError> {
-        self.shared.output_of(&NAMES, vr)?;
         let all = self
             .dependencies
-            .get_or_init(|| output_dependencies(self.shared.table()));
-        Ok(all
-            .iter()
-            .find(|(o, _)| *o == vr)
-            .map(|(_, d)| d.as_slice())
-            .expect("every output is in the structure"))
+            .get_or_init(|| continuous_dependencies(self.shared.table()));
+        match all.iter().find(|(o, _)| *o == vr) {
+            Some((_, d)) => Ok(d.as_slice()),
+            None => {
+                let var = self.shared.variable(&NAMES, vr)?;
+                Err(FmiError(format!(
+                    "{} (value reference {vr}) is neither an output nor a state derivative",
+                    var.name
+                )))
+            }
+        }
     }
 
     /// The bytes of a saved state in `machine`.
@@ -199,8 +230,44 @@ impl Model {
     /// returns the state machine's state they were saved in. Nothing changes when they
     /// are refused.
     pub fn restore(&mut self, bytes: &[u8]) -> Result<State, FmiError> {
-        let (saved, machine) = decode_state(bytes)?;
+        let (saved, machine, interface) = decode_state(bytes)?;
+        same_interface(interface, self.interface())?;
         self.shared.restore(&saved, lifecycle_of(machine));
         Ok(machine)
+    }
+
+    /// fmi3GetContinuousStates.
+    pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        self.shared.continuous_states(out)
+    }
+
+    /// fmi3SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmiError> {
+        self.shared.set_continuous_states(x)
+    }
+
+    /// fmi3GetContinuousStateDerivatives.
+    pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        self.shared.derivatives(out)
+    }
+
+    /// fmi3GetNominalsOfContinuousStates.
+    pub fn nominals(&mut self, out: &mut [f64]) -> Result<(), FmiError> {
+        self.shared.nominals(out)
+    }
+
+    /// fmi3SetTime.
+    pub fn set_time(&mut self, t_s: f64) -> Result<(), FmiError> {
+        self.shared.set_time(t_s)
+    }
+
+    /// fmi3UpdateDiscreteStates.
+    pub fn event_update(&mut self) -> Result<EventUpdate, FmiError> {
+        self.shared.event_update()
+    }
+
+    /// fmi3CompletedIntegratorStep: whether an event is needed now.
+    pub fn completed_integrator_step(&mut self) -> Result<bool, FmiError> {
+        self.shared.completed_integrator_step()
     }
 }

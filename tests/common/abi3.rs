@@ -2,8 +2,9 @@
 //! 3.0 ABI tests (no packaged FMU needed). FMI 3.0's logger is not variadic, so the
 //! test logger is an ordinary `extern "C"` function.
 
+use railride::coach::N_CONTINUOUS_STATES;
 use railride::fmi::variables::{Binding, instantiation_token, table_with_time};
-use railride::fmi3::machine::{Function, State};
+use railride::fmi3::machine::{Function, Interface, State};
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
 
@@ -156,6 +157,76 @@ pub fn token() -> &'static CString {
 }
 
 impl<'a> Instance3<'a> {
+    /// A new Model Exchange instance.
+    pub fn new_me(api: &'a Api3) -> Self {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        // SAFETY: valid strings and a logger environment that outlives the instance.
+        let c = unsafe {
+            (api.instantiate_me)(
+                c"t".as_ptr(),
+                token().as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                &*log as *const Log as *mut c_void,
+                Some(record),
+            )
+        };
+        assert!(!c.is_null());
+        Self {
+            api,
+            c,
+            log,
+            freed: false,
+        }
+    }
+
+    /// A new instance of `interface`.
+    pub fn of(api: &'a Api3, interface: Interface) -> Self {
+        match interface {
+            Interface::CoSimulation => Self::new(api),
+            Interface::ModelExchange => Self::new_me(api),
+        }
+    }
+
+    /// A new Model Exchange instance driven into `state` (Instantiated,
+    /// InitializationMode, EventMode, ContinuousTimeMode, Terminated or Error).
+    pub fn in_state_me(api: &'a Api3, state: State) -> Self {
+        let i = Self::new_me(api);
+        // SAFETY: the FMI calling sequence on a live instance.
+        unsafe {
+            if state != State::Instantiated {
+                assert_eq!((api.enter)(i.c, false, 0.0, 0.0, false, 0.0), OK);
+            }
+            if matches!(
+                state,
+                State::EventMode | State::ContinuousTimeMode | State::Terminated
+            ) {
+                assert_eq!((api.exit)(i.c), OK);
+            }
+            if state == State::ContinuousTimeMode {
+                assert_eq!((api.enter_continuous_time_mode)(i.c), OK);
+            }
+            if state == State::Terminated {
+                assert_eq!((api.terminate)(i.c), OK);
+            }
+            if state == State::Error {
+                let out = vr3(Binding::Output(railride::coach::Observable::Distance));
+                assert_eq!((api.set_float64)(i.c, &out, 1, &1.0, 1), ERROR);
+            }
+        }
+        i.log.lock().unwrap().clear();
+        i
+    }
+
+    /// A new instance of `interface` driven into `state`.
+    pub fn in_state_of(api: &'a Api3, interface: Interface, state: State) -> Self {
+        match interface {
+            Interface::CoSimulation => Self::in_state(api, state),
+            Interface::ModelExchange => Self::in_state_me(api, state),
+        }
+    }
+
     pub fn new(api: &'a Api3) -> Self {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         // SAFETY: valid strings and a logger environment that outlives the instance.
@@ -274,6 +345,8 @@ pub fn call3(i: &mut Instance3, f: Function, state: I) -> c_int {
     );
     let (mut n, mut u, mut kind) = (0usize, 0u32, 0 as c_int);
     let mut buf = vec![0u8; 1 << 16];
+    // a state vector of the right length (zeros are finite states)
+    let mut x = [0.0f64; N_CONTINUOUS_STATES];
     let nv = std::ptr::null::<u32>();
     let (mut bin, mut f32v, mut u64a, mut u64b) = (std::ptr::null::<u8>(), 0f32, 0u64, 0u64);
     // SAFETY: every pointer is valid for the lengths given.
@@ -321,12 +394,12 @@ pub fn call3(i: &mut Instance3, f: Function, state: I) -> c_int {
             F::SetClock => (a.set_clock)(c, nv, 0, &b),
             F::GetNumberOfVariableDependencies => (a.n_dependencies)(c, acc, &mut n),
             F::GetVariableDependencies => {
-                let (mut d, mut e) = ([0usize; 16], [0usize; 16]);
-                let (mut v, mut k) = ([0u32; 16], [0 as c_int; 16]);
                 let mut count = 0;
                 // the count is asked for in a state where it is legal
                 let helper = Instance3::in_state(a, State::StepMode);
                 assert_eq!((a.n_dependencies)(helper.c, acc, &mut count), OK);
+                let (mut d, mut e) = (vec![0usize; count], vec![0usize; count]);
+                let (mut v, mut k) = (vec![0u32; count], vec![0 as c_int; count]);
                 (a.dependencies)(
                     c,
                     acc,
@@ -388,11 +461,11 @@ pub fn call3(i: &mut Instance3, f: Function, state: I) -> c_int {
                 (a.completed_integrator_step)(c, true, &mut b, &mut e)
             }
             F::SetTime => (a.set_time)(c, 0.0),
-            F::SetContinuousStates => (a.set_continuous_states)(c, &r, 1),
-            F::GetContinuousStateDerivatives => (a.get_derivatives)(c, &mut r, 1),
-            F::GetEventIndicators => (a.get_event_indicators)(c, &mut r, 1),
-            F::GetContinuousStates => (a.get_continuous_states)(c, &mut r, 1),
-            F::GetNominalsOfContinuousStates => (a.get_nominals)(c, &mut r, 1),
+            F::SetContinuousStates => (a.set_continuous_states)(c, x.as_ptr(), x.len()),
+            F::GetContinuousStateDerivatives => (a.get_derivatives)(c, x.as_mut_ptr(), x.len()),
+            F::GetEventIndicators => (a.get_event_indicators)(c, &mut r, 0),
+            F::GetContinuousStates => (a.get_continuous_states)(c, x.as_mut_ptr(), x.len()),
+            F::GetNominalsOfContinuousStates => (a.get_nominals)(c, x.as_mut_ptr(), x.len()),
             F::GetNumberOfEventIndicators => (a.n_event_indicators)(c, &mut n),
             F::GetNumberOfContinuousStates => (a.n_continuous_states)(c, &mut n),
             F::EnterStepMode => (a.enter_step_mode)(c),

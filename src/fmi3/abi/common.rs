@@ -40,7 +40,9 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     }
 }
 
-/// Model Exchange is not offered: returns NULL after a log line.
+/// Creates a Model Exchange instance: the host integrates the coach's 42 continuous
+/// states; NULL (with a log line when a logger is given) when the instantiation token
+/// does not match or the instance name is missing.
 ///
 /// # Safety
 /// Every pointer must be NULL or valid as the FMI 3.0 standard describes.
@@ -54,25 +56,83 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     instance_environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    // not used by this function: it refuses whatever it is given
-    let _ = (
-        instance_name,
-        instantiation_token,
-        resource_path,
-        visible,
-        logging_on,
-    );
+    // not used by this FMU: resource_path, visible
+    let _ = (resource_path, visible);
     guarded(|| {
-        call_logger(
-            log_message,
+        let fail = |msg: &str| {
+            call_logger(
+                log_message,
+                instance_environment,
+                ERROR,
+                c"logStatusError",
+                &format!("fmi3InstantiateModelExchange: {msg}"),
+            );
+            std::ptr::null_mut()
+        };
+        // SAFETY: forwarded contract.
+        if let Err(msg) = unsafe { check_name_and_token(instance_name, instantiation_token) } {
+            return fail(&msg);
+        }
+        new_instance(
+            Interface::ModelExchange,
+            logging_on,
             instance_environment,
-            ERROR,
-            c"logStatusError",
-            "fmi3InstantiateModelExchange: railride-fmi3.fmu offers Co-Simulation only \
-             (its modelDescription.xml has no <ModelExchange>)",
-        );
-    });
-    std::ptr::null_mut()
+            log_message,
+        )
+    })
+    .unwrap_or(std::ptr::null_mut())
+}
+
+/// The instance name must be given and the instantiation token be this FMU's.
+///
+/// # Safety
+/// Each pointer must be NULL or a NUL-terminated string.
+unsafe fn check_name_and_token(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+) -> Result<(), String> {
+    if instance_name.is_null() {
+        return Err("instanceName is NULL".into());
+    }
+    let expected = token();
+    let given = if instantiation_token.is_null() {
+        None
+    } else {
+        // SAFETY: a non-null token is a NUL-terminated string by contract.
+        Some(
+            unsafe { CStr::from_ptr(instantiation_token) }
+                .to_string_lossy()
+                .into_owned(),
+        )
+    };
+    if given.as_deref() != Some(expected.as_str()) {
+        return Err(format!(
+            "instantiationToken {} does not match this FMU's {expected}",
+            given.as_deref().unwrap_or("(null)")
+        ));
+    }
+    Ok(())
+}
+
+/// A new instance of `interface` at its start values, as a handle.
+fn new_instance(
+    interface: Interface,
+    logging_on: fmi3Boolean,
+    env: fmi3InstanceEnvironment,
+    logger: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let mut categories = [logging_on; LOG_CATEGORIES.len()];
+    categories[LOG_ERROR] = true;
+    into_handle(Box::new(Instance {
+        magic: INSTANCE_MAGIC,
+        logger,
+        env,
+        category_names: LOG_CATEGORIES.iter().map(|(n, _)| c_string(n)).collect(),
+        categories,
+        interface,
+        machine: State::Instantiated,
+        model: Model::of(interface),
+    }))
 }
 
 /// Creates a Co-Simulation instance; NULL (with a log line when a logger is given) when
@@ -116,25 +176,9 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             );
             std::ptr::null_mut()
         };
-        if instance_name.is_null() {
-            return fail("instanceName is NULL");
-        }
-        let expected = token();
-        let given = if instantiation_token.is_null() {
-            None
-        } else {
-            // SAFETY: a non-null token is a NUL-terminated string by contract.
-            Some(
-                unsafe { CStr::from_ptr(instantiation_token) }
-                    .to_string_lossy()
-                    .into_owned(),
-            )
-        };
-        if given.as_deref() != Some(expected.as_str()) {
-            return fail(&format!(
-                "instantiationToken {} does not match this FMU's {expected}",
-                given.as_deref().unwrap_or("(null)")
-            ));
+        // SAFETY: forwarded contract.
+        if let Err(msg) = unsafe { check_name_and_token(instance_name, instantiation_token) } {
+            return fail(&msg);
         }
         if event_mode_used {
             return fail(
@@ -147,17 +191,12 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                  railride provides no intermediate update (providesIntermediateUpdate = false)"
             ));
         }
-        let mut categories = [logging_on; LOG_CATEGORIES.len()];
-        categories[LOG_ERROR] = true;
-        into_handle(Box::new(Instance {
-            magic: INSTANCE_MAGIC,
-            logger: log_message,
-            env: instance_environment,
-            category_names: LOG_CATEGORIES.iter().map(|(n, _)| c_string(n)).collect(),
-            categories,
-            machine: State::Instantiated,
-            model: Model::new(),
-        }))
+        new_instance(
+            Interface::CoSimulation,
+            logging_on,
+            instance_environment,
+            log_message,
+        )
     })
     .unwrap_or(std::ptr::null_mut())
 }
@@ -253,8 +292,9 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     }
 }
 
-/// Checks the parameters as a whole and starts at rest under the current inputs; the
-/// instance is then in Step Mode (there is no Event Mode).
+/// Checks the parameters as a whole and starts at rest under the current inputs; a
+/// Co-Simulation instance is then in Step Mode (it has no Event Mode), a Model Exchange
+/// one in Event Mode.
 ///
 /// # Safety
 /// `instance` must be NULL or a live instance.
@@ -264,20 +304,13 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
     unsafe {
         with_instance(instance, Function::ExitInitializationMode, |inst| {
             inst.model.exit_initialization()?;
-            inst.machine = State::StepMode;
+            inst.machine = match inst.interface {
+                Interface::CoSimulation => State::StepMode,
+                Interface::ModelExchange => State::EventMode,
+            };
             Ok(OK)
         })
     }
-}
-
-/// Not offered: railride has no Event Mode.
-///
-/// # Safety
-/// `instance` must be NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { refuse(instance, Function::EnterEventMode) }
 }
 
 /// Ends the simulation; values stay readable.
@@ -304,7 +337,7 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
         with_instance(instance, Function::Reset, |inst| {
-            inst.model = Model::new();
+            inst.model = Model::of(inst.interface);
             inst.machine = State::Instantiated;
             Ok(OK)
         })

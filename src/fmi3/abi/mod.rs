@@ -18,7 +18,7 @@ use crate::c_abi::{
 use crate::fmi::FmiError;
 use crate::fmi::variables::LOG_CATEGORIES;
 use crate::fmi3::frame::decode_state;
-use crate::fmi3::machine::{Function, State};
+use crate::fmi3::machine::{Function, Interface, State};
 use crate::fmi3::model::Model;
 
 /// `fmi3Instance`: an instance handle.
@@ -108,6 +108,7 @@ struct Instance {
     env: fmi3InstanceEnvironment,
     category_names: Vec<CString>,
     categories: [bool; LOG_CATEGORIES.len()],
+    interface: Interface,
     machine: State,
     model: Model,
 }
@@ -138,7 +139,8 @@ impl Instance {
 }
 
 /// # Safety
-/// `c` must be NULL or a live handle from `fmi3InstantiateCoSimulation`.
+/// `c` must be NULL or a live handle from `fmi3InstantiateCoSimulation` or
+/// `fmi3InstantiateModelExchange`.
 unsafe fn instance<'a>(c: fmi3Instance) -> Option<&'a mut Instance> {
     if c.is_null() {
         return None;
@@ -175,15 +177,15 @@ impl Guarded for Instance {
     }
 
     fn allowed(&self, f: Function) -> bool {
-        f.allowed_in(self.machine)
+        f.allowed_in(self.interface, self.machine)
     }
 
-    /// A function railride does not offer is refused with its reason.
+    /// A function railride does not offer, or not in this interface, is refused with
+    /// its reason (built only once the inline check has refused it).
     fn refusal(&self, f: Function) -> String {
-        match f.unsupported() {
-            Some(why) => format!("{}: {why}", f.c_name()),
-            None => format!("{} is not allowed in state {:?}", f.c_name(), self.machine),
-        }
+        f.refusal(self.interface, self.machine).unwrap_or_else(|| {
+            format!("{} is not allowed in state {:?}", f.c_name(), self.machine)
+        })
     }
 
     fn fail(&mut self, message: &str) {
@@ -203,7 +205,8 @@ impl Guarded for Instance {
 /// machine, the panic guard, errors as `fmi3Error` plus a log line and the Error state).
 ///
 /// # Safety
-/// `c` must be NULL or a live handle from `fmi3InstantiateCoSimulation`.
+/// `c` must be NULL or a live handle from `fmi3InstantiateCoSimulation` or
+/// `fmi3InstantiateModelExchange`.
 unsafe fn with_instance(
     c: fmi3Instance,
     f: Function,
@@ -264,6 +267,7 @@ fn none_of(vrs: &[fmi3ValueReference], kind: &str) -> Result<fmi3Status, FmiErro
 mod common;
 mod cosim;
 mod derivatives;
+mod model_exchange;
 mod state;
 mod unsupported;
 mod values;
