@@ -7,7 +7,9 @@
 //!   the direct complex frequency response (`common::frequency_response`), within 1e-3;
 //! - the random rail, 60 s at 250 km/h: the rms of `comfort.aw_*` and the comfort
 //!   statistics at the end against the Co-Simulation FMU at 1 ms steps in the same fmpy,
-//!   within 2e-3. The wall times of both runs are printed (BENCHMARKS.md).
+//!   within 2e-3. The wall times of both runs are printed (BENCHMARKS.md);
+//! - the same random rail through railride-fmi3.fmu: FMI 3.0 Model Exchange (CVode)
+//!   against FMI 3.0 Co-Simulation at 1 ms steps, within 2e-3.
 
 mod common;
 
@@ -16,15 +18,21 @@ use railride::sim::Output;
 use std::collections::HashMap;
 use std::process::Command;
 
-/// Runs host_fmpy_me.py; the result's columns by name, and the wall time [s].
+/// Runs host_fmpy_me.py on railride.fmu; the result's columns by name, and the wall
+/// time [s].
 fn run(name: &str, args: &[String]) -> (HashMap<String, Vec<f64>>, f64) {
+    run_on(&fmu_path(), name, args)
+}
+
+/// Runs host_fmpy_me.py on `fmu`.
+fn run_on(fmu: &std::path::Path, name: &str, args: &[String]) -> (HashMap<String, Vec<f64>>, f64) {
     let dir = scratch(name);
     let output = dir.join("output.csv");
     let script = hosts_dir().join("tests/python/host_fmpy_me.py");
     let out = Command::new(python())
         .arg(&script)
         .arg(&args[0])
-        .arg(fmu_path())
+        .arg(fmu)
         .arg(&output)
         .args(&args[1..])
         .output()
@@ -109,9 +117,22 @@ fn cvode_reproduces_the_frequency_response_at_1_5_4_and_8_hz() {
 
 #[test]
 fn cvode_on_the_random_rail_agrees_with_co_simulation_at_1_ms() {
+    random_rail_me_against_cs(&fmu_path(), "FMI 2.0");
+}
+
+#[test]
+fn fmi3_cvode_on_the_random_rail_agrees_with_fmi3_co_simulation_at_1_ms() {
+    random_rail_me_against_cs(&fmu3_path(), "FMI 3.0");
+}
+
+/// 60 s at 250 km/h on the random rail through `fmu` in Model Exchange (CVode) and in
+/// Co-Simulation (1 ms steps), in the same fmpy.
+fn random_rail_me_against_cs(fmu: &std::path::Path, version: &str) {
     let speed = (250.0 / 3.6f64).to_string();
-    let (me, me_wall) = run(
-        "fmpy-me-random",
+    let tag = version.replace(' ', "").replace('.', "");
+    let (me, me_wall) = run_on(
+        fmu,
+        &format!("fmpy-me-random-{tag}"),
         &[
             "random".into(),
             "60".into(),
@@ -120,8 +141,9 @@ fn cvode_on_the_random_rail_agrees_with_co_simulation_at_1_ms() {
             "ModelExchange".into(),
         ],
     );
-    let (cs, cs_wall) = run(
-        "fmpy-cs-random",
+    let (cs, cs_wall) = run_on(
+        fmu,
+        &format!("fmpy-cs-random-{tag}"),
         &[
             "random".into(),
             "60".into(),
@@ -135,7 +157,9 @@ fn cvode_on_the_random_rail_agrees_with_co_simulation_at_1_ms() {
         let name = format!("comfort.aw_{p}");
         let (a, b) = (rms(&me[&name]), rms(&cs[&name]));
         let error = a / b - 1.0;
-        println!("random rail 60 s, 250 km/h: rms {name} ME {a:.6e}, CS {b:.6e} ({error:+.2e})");
+        println!(
+            "{version}, random rail 60 s, 250 km/h: rms {name} ME {a:.6e}, CS {b:.6e} ({error:+.2e})"
+        );
         assert!(error.abs() < 2e-3, "{name}: ME {a:e}, CS {b:e}");
         for stat in ["rms5", "N_MV", "N_gauss"] {
             let name = format!("comfort.{stat}_{p}");
@@ -146,7 +170,7 @@ fn cvode_on_the_random_rail_agrees_with_co_simulation_at_1_ms() {
         }
     }
     println!(
-        "wall time of simulate_fmu, 60 s at 250 km/h on the random rail: Model Exchange \
+        "{version}: wall time of simulate_fmu, 60 s at 250 km/h on the random rail: Model Exchange \
          (CVode, 1e-8) {me_wall:.1} s, Co-Simulation (1 ms) {cs_wall:.1} s"
     );
 }

@@ -1,4 +1,5 @@
-"""Runs railride.fmu through Model Exchange in fmpy (CVode) for tests/host_fmpy_me.rs.
+"""Runs railride.fmu or railride-fmi3.fmu through Model Exchange in fmpy (CVode) for
+tests/host_fmpy_me.rs.
 
 usage: host_fmpy_me.py MODE FMU OUTPUT_CSV STOP_TIME [ARGS...]
 
