@@ -259,7 +259,28 @@ const NOWHERE: Legal = both(NONE, NONE);
 /// that a host can always release the memory.
 pub const LEGAL: [(Function, Legal); N_FUNCTIONS] = [
     (F::SetDebugLogging, both(NOT_FATAL, ME_NOT_FATAL)),
-    (F::FreeInstance, both(&State::ALL, &State::ALL)),
+    (
+        F::FreeInstance,
+        both(
+            &[
+                Instantiated,
+                InitializationMode,
+                StepMode,
+                Terminated,
+                Error,
+                Fatal,
+            ],
+            &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+                Fatal,
+            ],
+        ),
+    ),
     (
         F::EnterInitializationMode,
         both(&[Instantiated], &[Instantiated]),
