@@ -433,10 +433,10 @@ impl<'a> Run<'a> {
                         (self.api.get_derivatives)(self.reference.c, d[1].as_mut_ptr(), NX)
                     };
                     assert_eq!(status, OK, "{f:?} on the reference");
-                    for j in 0..NX {
+                    for (j, (x, r)) in d[0].iter().zip(&d[1]).enumerate() {
                         assert_eq!(
-                            d[0][j].to_bits(),
-                            d[1][j].to_bits(),
+                            x.to_bits(),
+                            r.to_bits(),
                             "derivative {j} differs from the straight line"
                         );
                     }

@@ -129,7 +129,7 @@ fn fmi3_cvode_on_the_random_rail_agrees_with_fmi3_co_simulation_at_1_ms() {
 /// Co-Simulation (1 ms steps), in the same fmpy.
 fn random_rail_me_against_cs(fmu: &std::path::Path, version: &str) {
     let speed = (250.0 / 3.6f64).to_string();
-    let tag = version.replace(' ', "").replace('.', "");
+    let tag = version.replace([' ', '.'], "");
     let (me, me_wall) = run_on(
         fmu,
         &format!("fmpy-me-random-{tag}"),
