@@ -103,7 +103,6 @@ pub const FUNCTIONS: [&str; 75] = [
 /// The FMI 3.0 model description, as the XML text that goes into the FMU.
 pub fn model_description() -> String {
     let vars = table_with_time();
-    let nominal = crate::nominals();
     // the value reference of each state, for the `derivative` attributes
     let state_vr = |slot| {
         vars.iter()
@@ -139,10 +138,9 @@ pub fn model_description() -> String {
                     display_unit: v.display_unit.map(Into::into),
                     min,
                     max,
-                    nominal: match v.binding {
-                        Binding::State(slot) => Some(nominal[slot.index()]),
-                        _ => None,
-                    },
+                    // not written: the fmi crate's FMI 3.0 schema (0.8) refuses the
+                    // attribute; hosts get them from fmi3GetNominalsOfContinuousStates
+                    nominal: None,
                     start: v.start,
                     derivative: match v.binding {
                         Binding::Derivative(slot) => Some(state_vr(slot)),

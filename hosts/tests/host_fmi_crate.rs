@@ -170,7 +170,8 @@ fn fmi_crate_runs_the_fmi3_fmu_like_the_library() {
         md.instantiation_token,
         railride::fmi::variables::instantiation_token()
     );
-    assert!(import.instantiate_me("me", false, true).is_err());
+    // Model Exchange is offered too (the fmi crate parses the <ModelExchange> element)
+    assert!(import.instantiate_me("me", false, true).is_ok());
     let table = railride::fmi::variables::table();
     let vr_of = |name: &str| table.iter().find(|v| v.name == name).unwrap().vr;
     let eta: Vec<u32> = (1..=4).map(|j| vr_of(&format!("track.eta_{j}"))).collect();
@@ -196,7 +197,22 @@ fn fmi_crate_runs_the_fmi3_fmu_like_the_library() {
     let deps = inst.get_variable_dependencies(acc_c).unwrap();
     let n = inst.get_number_of_variable_dependencies(acc_c).unwrap();
     assert_eq!(deps.len(), n);
-    assert_eq!(n, 9, "the eight inputs and track.eta");
+    // the one ModelStructure of both interfaces: the eight inputs and track.eta, and
+    // (Model Exchange) the continuous states the acceleration depends on
+    let fmi3_table = railride::fmi::variables::table_with_time();
+    let expected = railride::fmi::structure::continuous_dependencies(&fmi3_table)
+        .into_iter()
+        .find(|(vr, _)| *vr == acc_c)
+        .unwrap()
+        .1;
+    assert_eq!(n, expected.len());
+    let inputs = expected
+        .iter()
+        .filter(|vr| {
+            fmi3_table[**vr as usize].causality == railride::fmi::variables::Causality::Input
+        })
+        .count();
+    assert_eq!(inputs, 9, "the eight inputs and track.eta");
 
     let h = 1e-3;
     let mut sim = Simulator::new(vehicle(), ZETA, h).unwrap();

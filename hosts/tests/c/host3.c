@@ -295,16 +295,24 @@ int main(int argc, char **argv) {
     }
     CHECK(strcmp(api.GetVersion(), fmi3Version) == 0, "version %s", api.GetVersion());
 
-    /* wrong token, Model Exchange, Scheduled Execution: NULL with a log line */
+    /* wrong tokens, Scheduled Execution: NULL with a log line; Model Exchange is offered */
     k = errors_logged;
     CHECK(instantiate(&api, "x", "{wrong}") == NULL, "a wrong token is accepted");
-    CHECK(api.InstantiateModelExchange("x", token, NULL, fmi3False, fmi3False, NULL, logger) ==
-              NULL,
-          "Model Exchange is accepted");
+    CHECK(api.InstantiateModelExchange("x", "{wrong}", NULL, fmi3False, fmi3False, NULL,
+                                       logger) == NULL,
+          "a wrong token is accepted in Model Exchange");
     CHECK(api.InstantiateScheduledExecution("x", token, NULL, fmi3False, fmi3False, NULL, logger,
                                             NULL, NULL, NULL) == NULL,
           "Scheduled Execution is accepted");
     CHECK(errors_logged == k + 3, "no log line for a rejected instantiation");
+    {
+        fmi3Instance me =
+            api.InstantiateModelExchange("m", token, NULL, fmi3False, fmi3False, NULL, logger);
+        CHECK(me != NULL, "Model Exchange is refused");
+        if (me) {
+            api.FreeInstance(me);
+        }
+    }
 
     /* two instances side by side; b sees twice the irregularity of a */
     a = start(&api, "a", token, vr_eta, 1e-3);
