@@ -183,9 +183,8 @@ impl Guarded for Instance {
     /// A function railride does not offer, or not in this interface, is refused with
     /// its reason (built only once the inline check has refused it).
     fn refusal(&self, f: Function) -> String {
-        f.refusal(self.interface, self.machine).unwrap_or_else(|| {
-            format!("{} is not allowed in state {:?}", f.c_name(), self.machine)
-        })
+        f.refusal(self.interface, self.machine)
+            .unwrap_or_else(|| format!("{} is not allowed in state {:?}", f.c_name(), self.machine))
     }
 
     fn fail(&mut self, message: &str) {
