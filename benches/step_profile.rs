@@ -15,7 +15,9 @@
 //! first), `abi-ride` (random rail at 200 km/h, fmi2DoStep + fmi2GetReal of the 12
 //! comfort outputs), `abi-dostep`, `abi-get26`, `abi-get1`, `abi-get0`, `abi-set4` (one
 //! call alone: fmi2DoStep; fmi2GetReal of 26, 1 or 0 outputs already computed;
-//! fmi2SetReal of the 4 track inputs), `lib-step` (`Simulator::step` + `outputs`), `lib-ride`
+//! fmi2SetReal of the 4 track inputs), `me-axles`, `me-harmonic`, `me-random` (the
+//! library's `Coach::set_continuous_states` + `Coach::derivatives` of all states on each
+//! track source, the Model Exchange pair without the C ABI), `lib-step` (`Simulator::step` + `outputs`), `lib-ride`
 //! (`RideDrive::step` on the random rail at 200 km/h), `kernel-<path>-held` and
 //! `kernel-<path>-ramp` (`Discrete::step_on` + `outputs_on` on the path sse2, avx2 or
 //! avx512f, with zero inputs or four ramped axle inputs; `-step` or `-outputs` appended
@@ -29,6 +31,7 @@ mod fmi_api;
 use std::hint::black_box;
 
 use fmi_api::{Api, Component, vr};
+use railride::coach::{Coach, IntegerParameter, N_CONTINUOUS_STATES as N_STATES};
 use railride::ride::RideDrive;
 use railride::sim::discrete::{Discrete, Key};
 use railride::sim::kernel::{Kernel, Path};
@@ -127,6 +130,16 @@ fn measured_kernel(
     }
     if part != "step" {
         disc.outputs_on(kernel, black_box(x), u, y);
+    }
+}
+
+#[inline(never)]
+fn measured_me_pair(coach: &mut Coach, x: &mut [f64; N_STATES], dx: &mut [f64; N_STATES]) {
+    coach.set_continuous_states(black_box(&x[..])).unwrap();
+    coach.derivatives(&mut dx[..]).unwrap();
+    // an explicit Euler walk of 10 us: new states on every call
+    for (xi, di) in x.iter_mut().zip(dx.iter()) {
+        *xi += 1e-5 * di;
     }
 }
 
@@ -307,6 +320,29 @@ fn main() {
             }
             run(n, |_| measured_lib_ride(&mut drive, &mut sim, speed));
             black_box(drive.comfort().unwrap()[0].n_gauss());
+        }
+        "me-axles" | "me-harmonic" | "me-random" => {
+            // Model Exchange without the C ABI: Coach::set_continuous_states +
+            // Coach::derivatives of all states, the pair a solver calls
+            let source = match scenario {
+                "me-axles" => 1,
+                "me-harmonic" => 3,
+                _ => 4,
+            };
+            let mut coach = Coach::new_continuous();
+            coach
+                .set_integers([(IntegerParameter::TrackSource, source)])
+                .unwrap();
+            coach.start().unwrap();
+            coach.event_update().unwrap();
+            let mut x = [0.0; N_STATES];
+            let mut dx = [0.0; N_STATES];
+            coach.continuous_states(&mut x).unwrap();
+            for _ in 0..WARM_UP {
+                measured_me_pair(&mut coach, &mut x, &mut dx);
+            }
+            run(n, |_| measured_me_pair(&mut coach, &mut x, &mut dx));
+            black_box(&dx);
         }
         kernel if kernel.starts_with("kernel-") => {
             // kernel-<path>-held (zero inputs) or kernel-<path>-ramp (4 ramped axles)

@@ -18,7 +18,7 @@ steps=2000
 scenarios=("$@")
 if [ ${#scenarios[@]} -eq 0 ]; then
     scenarios=(abi-step abi-set-step abi-ride abi-dostep abi-get26 abi-get1 abi-get0 abi-set4
-        lib-step lib-ride kernel-sse2-held kernel-avx2-held kernel-avx512f-held
+        me-axles me-harmonic me-random lib-step lib-ride kernel-sse2-held kernel-avx2-held kernel-avx512f-held
         kernel-sse2-ramp kernel-avx2-ramp kernel-avx512f-ramp)
 fi
 out=$(mktemp -d)

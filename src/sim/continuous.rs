@@ -15,15 +15,18 @@
 //! steps: a semi-active controller that switches between damping levels does not
 //! reassemble; a factor that changes at every evaluation costs one assembly each.
 
+use crate::sim::kernel::Kernel;
 use crate::sim::system::{CoachSystem, N_FILTER, N_VEHICLE, NU, NX, NY, Output};
 
 /// Rows handled together.
 const LANES: usize = 8;
 /// One column segment of a row block.
-type Lane = [f64; LANES];
+pub(crate) type Lane = [f64; LANES];
+/// The three weighted-acceleration rows side by side, and a zero lane.
+pub(crate) type Quad = [f64; 4];
 /// Row blocks of the state derivative: two for the vehicle (rows 0..8, 8..14 and two
 /// unused lanes), then one per filter.
-const STATE_BLOCKS: usize = 5;
+pub(crate) const STATE_BLOCKS: usize = 5;
 /// Row blocks of the vehicle part.
 const VEHICLE_BLOCKS: usize = 2;
 /// The three W_ab filters (C, B1, B2).
@@ -32,8 +35,6 @@ const FILTERS: usize = 3;
 const OUTPUT_BLOCKS: usize = 4;
 /// Index of the first weighted acceleration in the output vector.
 const WEIGHTED: usize = 3;
-/// Columns of a weighted-acceleration row: the vehicle, its own filter, the inputs.
-const WEIGHTED_COLUMNS: usize = N_VEHICLE + N_FILTER + NU;
 
 /// What a layout depends on besides the vehicle: the damping ratio and the damping
 /// factors, compared bit for bit.
@@ -73,26 +74,35 @@ fn filter_of(i: usize) -> Option<usize> {
 }
 
 /// A, B, C, D of one operating point in the evaluation layout (see the module
-/// documentation).
+/// documentation). Aligned to a cache line, with the eight-lane arrays first, so that no
+/// 256- or 512-bit load of a lane straddles two lines.
 #[derive(Debug, Clone, PartialEq)]
+#[repr(C, align(64))]
 pub struct Continuous {
-    /// What this was built for.
-    pub key: OperatingKey,
-    /// A on the vehicle states: `[row block][vehicle column]`.
-    a_vehicle: [[Lane; N_VEHICLE]; STATE_BLOCKS],
-    /// A of each filter on its own states: `[filter][column]`.
-    a_filter: [[Lane; N_FILTER]; FILTERS],
-    /// B: `[row block][input]`.
-    b: [[Lane; NU]; STATE_BLOCKS],
+    /// A on the vehicle states: `[vehicle column][row block]`, the five blocks of a
+    /// column side by side (the derivative accumulates them together).
+    a_vehicle: [[Lane; STATE_BLOCKS]; N_VEHICLE],
+    /// A of each filter on its own states: `[column][filter]`.
+    a_filter: [[Lane; FILTERS]; N_FILTER],
+    /// B: `[input][row block]`.
+    b: [[Lane; STATE_BLOCKS]; NU],
     /// C on the vehicle states: `[output block][vehicle column]`.
     c_vehicle: [[Lane; N_VEHICLE]; OUTPUT_BLOCKS],
     /// The weighted output of each filter on its own states.
     c_filter: [[f64; N_FILTER]; FILTERS],
     /// D: `[output block][input]`.
     d: [[Lane; NU]; OUTPUT_BLOCKS],
-    /// The three weighted-acceleration rows of [C | D] on the vehicle states, the
-    /// point's own filter and the inputs.
-    weighted: [[f64; WEIGHTED_COLUMNS]; FILTERS],
+    /// The three weighted-acceleration rows of [C | D] side by side (lane f: point f,
+    /// the fourth lane zero), on the vehicle states, ...
+    weighted_vehicle: [Quad; N_VEHICLE],
+    /// ... the point's own filter states (column j of filter f in lane f) ...
+    weighted_filter: [Quad; N_FILTER],
+    /// ... and the inputs.
+    weighted_input: [Quad; NU],
+    /// The instruction-set path the derivatives run on ([`Kernel::best`]).
+    kernel: Kernel,
+    /// What this was built for.
+    pub key: OperatingKey,
     /// Largest entry of A or C that the layout leaves out (zero: the structure is
     /// exact, which a test checks).
     pub dropped_max: f64,
@@ -105,14 +115,17 @@ impl Continuous {
     pub fn new(sys: &CoachSystem, key: OperatingKey) -> Box<Self> {
         let zero = [0.0; LANES];
         let mut out = Box::new(Self {
-            key,
-            a_vehicle: [[zero; N_VEHICLE]; STATE_BLOCKS],
-            a_filter: [[zero; N_FILTER]; FILTERS],
-            b: [[zero; NU]; STATE_BLOCKS],
+            a_vehicle: [[zero; STATE_BLOCKS]; N_VEHICLE],
+            a_filter: [[zero; FILTERS]; N_FILTER],
+            b: [[zero; STATE_BLOCKS]; NU],
             c_vehicle: [[zero; N_VEHICLE]; OUTPUT_BLOCKS],
             c_filter: [[0.0; N_FILTER]; FILTERS],
             d: [[zero; NU]; OUTPUT_BLOCKS],
-            weighted: [[0.0; WEIGHTED_COLUMNS]; FILTERS],
+            weighted_vehicle: [[0.0; 4]; N_VEHICLE],
+            weighted_filter: [[0.0; 4]; N_FILTER],
+            weighted_input: [[0.0; 4]; NU],
+            kernel: Kernel::best(),
+            key,
             dropped_max: 0.0,
         });
         let mut dropped: f64 = 0.0;
@@ -122,15 +135,15 @@ impl Continuous {
                 for j in 0..NX {
                     let v = sys.a[(i, j)];
                     match (filter_of(i), filter_of(j)) {
-                        (_, None) => out.a_vehicle[b][j][lane] = v,
+                        (_, None) => out.a_vehicle[j][b][lane] = v,
                         (Some(fi), Some(fj)) if fi == fj => {
-                            out.a_filter[fi][j - N_VEHICLE - fi * N_FILTER][lane] = v
+                            out.a_filter[j - N_VEHICLE - fi * N_FILTER][fi][lane] = v
                         }
                         _ => dropped = dropped.max(v.abs()),
                     }
                 }
                 for j in 0..NU {
-                    out.b[b][j][lane] = sys.b[(i, j)];
+                    out.b[j][b][lane] = sys.b[(i, j)];
                 }
             }
         }
@@ -152,15 +165,14 @@ impl Continuous {
         }
         for f in 0..FILTERS {
             let y = Output::WeightedAcceleration(crate::model::points::Point::ALL[f]).index();
-            let row = &mut out.weighted[f];
             for j in 0..N_VEHICLE {
-                row[j] = sys.c[(y, j)];
+                out.weighted_vehicle[j][f] = sys.c[(y, j)];
             }
             for j in 0..N_FILTER {
-                row[N_VEHICLE + j] = sys.c[(y, N_VEHICLE + f * N_FILTER + j)];
+                out.weighted_filter[j][f] = sys.c[(y, N_VEHICLE + f * N_FILTER + j)];
             }
             for j in 0..NU {
-                row[N_VEHICLE + N_FILTER + j] = sys.d[(y, j)];
+                out.weighted_input[j][f] = sys.d[(y, j)];
             }
         }
         out.dropped_max = dropped;
@@ -171,25 +183,79 @@ impl Continuous {
     /// direction: `derivatives(dx_seed, du_seed, ...)` = A dx_seed + B du_seed.
     #[inline]
     pub fn derivatives(&self, x: &[f64; NX], u: &[f64; NU], dx: &mut [f64; NX]) {
-        let xv = &x[..N_VEHICLE];
-        for b in 0..STATE_BLOCKS {
-            let mut acc = [0.0; LANES];
-            for (col, &xj) in self.a_vehicle[b].iter().zip(xv) {
-                axpy(&mut acc, col, xj);
-            }
-            if b >= VEHICLE_BLOCKS {
-                let f = b - VEHICLE_BLOCKS;
-                let z = &x[N_VEHICLE + f * N_FILTER..N_VEHICLE + (f + 1) * N_FILTER];
-                for (col, &zj) in self.a_filter[f].iter().zip(z) {
-                    axpy(&mut acc, col, zj);
-                }
-            }
-            for (col, &uj) in self.b[b].iter().zip(u) {
-                axpy(&mut acc, col, uj);
-            }
+        self.derivatives_and_weighted_on(self.kernel, x, u, dx);
+    }
+
+    /// dx = A x + B u and the three weighted accelerations (see [`Self::weighted`]) in
+    /// one pass, on the path the CPU has.
+    #[inline]
+    pub fn derivatives_and_weighted(
+        &self,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        dx: &mut [f64; NX],
+    ) -> [f64; FILTERS] {
+        self.derivatives_and_weighted_on(self.kernel, x, u, dx)
+    }
+
+    /// dx = A x + B u and the three weighted accelerations (see [`Self::weighted`]) on
+    /// the path `kernel`: what a Model Exchange derivative evaluation needs, in one pass.
+    #[inline]
+    pub fn derivatives_and_weighted_on(
+        &self,
+        kernel: Kernel,
+        x: &[f64; NX],
+        u: &[f64; NU],
+        dx: &mut [f64; NX],
+    ) -> [f64; FILTERS] {
+        let (rows, aw) = kernel.continuous(self, x, u);
+        for (b, block) in rows.iter().enumerate() {
             let (row, n) = (block_row(b), block_len(b));
-            dx[row..row + n].copy_from_slice(&acc[..n]);
+            dx[row..row + n].copy_from_slice(&block[..n]);
         }
+        [aw[0], aw[1], aw[2]]
+    }
+
+    /// The body of [`Self::derivatives_and_weighted_on`], compiled once per instruction
+    /// set by [`crate::sim::kernel`]. Each row adds its products in column order: the 14
+    /// vehicle columns, its filter's 8 (filter rows only), then the inputs; the five row
+    /// blocks are accumulated together so that their chains of additions overlap.
+    /// Inputs that are exactly zero are skipped: their products are zeros, and adding a
+    /// zero changes no sum that starts at +0 (it never becomes -0). The weighted rows
+    /// add the vehicle, own-filter and input products in three sums, then those.
+    #[inline(always)]
+    pub(crate) fn derivative_rows(
+        &self,
+        x: &[f64; NX],
+        u: &[f64; NU],
+    ) -> ([Lane; STATE_BLOCKS], Quad) {
+        let mut acc = [[0.0; LANES]; STATE_BLOCKS];
+        let mut vehicle = [0.0; 4];
+        for ((col, w), &xj) in self.a_vehicle.iter().zip(&self.weighted_vehicle).zip(x) {
+            for (a, c) in acc.iter_mut().zip(col) {
+                axpy(a, c, xj);
+            }
+            quad_axpy(&mut vehicle, w, &[xj; 4]);
+        }
+        let mut own = [0.0; 4];
+        for (j, (col, w)) in self.a_filter.iter().zip(&self.weighted_filter).enumerate() {
+            let z: [f64; FILTERS] = std::array::from_fn(|f| x[N_VEHICLE + f * N_FILTER + j]);
+            for ((a, c), &zf) in acc[VEHICLE_BLOCKS..].iter_mut().zip(col).zip(&z) {
+                axpy(a, c, zf);
+            }
+            quad_axpy(&mut own, w, &[z[0], z[1], z[2], 0.0]);
+        }
+        let mut inputs = [0.0; 4];
+        for ((col, w), &uj) in self.b.iter().zip(&self.weighted_input).zip(u) {
+            if uj != 0.0 {
+                for (a, c) in acc.iter_mut().zip(col) {
+                    axpy(a, c, uj);
+                }
+                quad_axpy(&mut inputs, w, &[uj; 4]);
+            }
+        }
+        let aw = std::array::from_fn(|f| vehicle[f] + own[f] + inputs[f]);
+        (acc, aw)
     }
 
     /// y = C x + D u (linear too, like [`Self::derivatives`]).
@@ -221,22 +287,8 @@ impl Continuous {
     /// integrals need at every derivative evaluation).
     #[inline]
     pub fn weighted(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; FILTERS] {
-        std::array::from_fn(|f| {
-            let row = &self.weighted[f];
-            let z0 = N_VEHICLE + f * N_FILTER;
-            let vehicle: f64 = row[..N_VEHICLE].iter().zip(x).map(|(c, v)| c * v).sum();
-            let own: f64 = row[N_VEHICLE..N_VEHICLE + N_FILTER]
-                .iter()
-                .zip(&x[z0..z0 + N_FILTER])
-                .map(|(c, z)| c * z)
-                .sum();
-            let inputs: f64 = row[N_VEHICLE + N_FILTER..]
-                .iter()
-                .zip(u)
-                .map(|(d, v)| d * v)
-                .sum();
-            vehicle + own + inputs
-        })
+        let mut dx = [0.0; NX];
+        self.derivatives_and_weighted_on(self.kernel, x, u, &mut dx)
     }
 }
 
@@ -245,6 +297,14 @@ impl Continuous {
 fn axpy(acc: &mut Lane, col: &Lane, s: f64) {
     for (a, c) in acc.iter_mut().zip(col.iter()) {
         *a += c * s;
+    }
+}
+
+/// acc += col * s lane by lane, four lanes.
+#[inline(always)]
+fn quad_axpy(acc: &mut Quad, col: &Quad, s: &Quad) {
+    for ((a, c), v) in acc.iter_mut().zip(col).zip(s) {
+        *a += c * v;
     }
 }
 
@@ -364,6 +424,71 @@ mod tests {
         }
         for f in 0..FILTERS {
             assert!((aw[f] - y[WEIGHTED + f]).abs() <= 1e-14 * y[WEIGHTED + f].abs().max(1e-300));
+        }
+    }
+
+    /// Every instruction-set path gives the bits of the dense system summed row by row in
+    /// column order (the 38 state columns, the zeros of the other filters included, then
+    /// the inputs): the same order, so the same roundings, on any CPU.
+    #[test]
+    // (i, j) index the dense matrices and the vectors together
+    #[allow(clippy::needless_range_loop)]
+    fn every_kernel_path_gives_the_bits_of_the_dense_sums_in_column_order() {
+        let sys = system([0.7, 1.9]);
+        let c = Continuous::new(&sys, OperatingKey::new(0.15, [0.7, 1.9]));
+        let (x0, u0) = point();
+        // the point, with some zero inputs (skipped), with signed zeros in the states,
+        // and scaled over six decades
+        let mut cases = vec![(x0, u0)];
+        cases.push((x0, [u0[0], 0.0, u0[2], -0.0, 0.0, u0[5]]));
+        let mut signed = x0;
+        for i in (0..NX).step_by(5) {
+            signed[i] = if i % 2 == 0 { 0.0 } else { -0.0 };
+        }
+        cases.push((signed, u0));
+        for k in -3..3 {
+            let f = 10f64.powi(k);
+            cases.push((x0.map(|v| v * f), u0.map(|v| v / f)));
+        }
+        let paths = Kernel::supported();
+        assert!(!paths.is_empty());
+        for (x, u) in cases {
+            let dense_dx: [f64; NX] = std::array::from_fn(|i| {
+                let mut sum = 0.0;
+                for j in 0..NX {
+                    sum += sys.a[(i, j)] * x[j];
+                }
+                for j in 0..NU {
+                    sum += sys.b[(i, j)] * u[j];
+                }
+                sum
+            });
+            let dense_aw: [f64; FILTERS] = std::array::from_fn(|f| {
+                let y = WEIGHTED + f;
+                let (mut vehicle, mut own, mut inputs) = (0.0, 0.0, 0.0);
+                for j in 0..N_VEHICLE {
+                    vehicle += sys.c[(y, j)] * x[j];
+                }
+                for j in N_VEHICLE + f * N_FILTER..N_VEHICLE + (f + 1) * N_FILTER {
+                    own += sys.c[(y, j)] * x[j];
+                }
+                for j in 0..NU {
+                    inputs += sys.d[(y, j)] * u[j];
+                }
+                vehicle + own + inputs
+            });
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            for &kernel in &paths {
+                let mut dx = [f64::NAN; NX];
+                let aw = c.derivatives_and_weighted_on(kernel, &x, &u, &mut dx);
+                assert_eq!(
+                    bits(&dx),
+                    bits(&dense_dx),
+                    "{:?}: derivatives",
+                    kernel.path()
+                );
+                assert_eq!(bits(&aw), bits(&dense_aw), "{:?}: weighted", kernel.path());
+            }
         }
     }
 

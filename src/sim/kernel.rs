@@ -1,10 +1,11 @@
 //! Which instruction set the step kernel runs on, chosen once per process at run time.
 //!
-//! The kernel ([`Discrete::step`] and [`Discrete::outputs`]) is one generic body in
-//! `discrete.rs`, marked `#[inline(always)]` and compiled here once per path: plainly
-//! (the target's baseline: SSE2 on x86-64, NEON on aarch64) and, on x86-64, inside
-//! `#[target_feature(enable = "avx2")]` and `#[target_feature(enable = "avx512f")]`
-//! functions, so that the FMU built for plain x86-64 runs on any x86-64 CPU and uses
+//! The kernel ([`Discrete::step`] and [`Discrete::outputs`], and the continuous-time
+//! derivatives of Model Exchange, [`Continuous::derivatives`]) is one generic body in
+//! `discrete.rs` (`continuous.rs`), marked `#[inline(always)]` and compiled here once
+//! per path: plainly (the target's baseline: SSE2 on x86-64, NEON on aarch64) and, on
+//! x86-64, inside `#[target_feature(enable = "avx2")]` and
+//! `#[target_feature(enable = "avx512f")]` functions, so that the FMU built for plain x86-64 runs on any x86-64 CPU and uses
 //! the wider registers where the CPU has them.
 //!
 //! Every path gives the same bits: the body adds the products of each row in the same
@@ -21,6 +22,7 @@
 
 use std::sync::OnceLock;
 
+use crate::sim::continuous::{Continuous, Lane, Quad, STATE_BLOCKS};
 use crate::sim::discrete::{Discrete, OutputRows, StateRows};
 use crate::sim::system::{NU, NX};
 
@@ -144,6 +146,26 @@ impl Kernel {
             _ => d.output_rows(x, u),
         }
     }
+
+    /// The continuous-time derivative rows and the weighted accelerations on this path
+    /// (Model Exchange, [`Continuous::derivatives_and_weighted_on`]).
+    #[inline]
+    pub(crate) fn continuous(
+        self,
+        c: &Continuous,
+        x: &[f64; NX],
+        u: &[f64; NU],
+    ) -> ([Lane; STATE_BLOCKS], Quad) {
+        match self.0 {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as in `step`: avx512f was detected when this Kernel was made.
+            Path::Avx512 => unsafe { x86::continuous_avx512(c, x, u) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: as in `step`: avx2 was detected when this Kernel was made.
+            Path::Avx2 => unsafe { x86::continuous_avx2(c, x, u) },
+            _ => c.derivative_rows(x, u),
+        }
+    }
 }
 
 /// The generic bodies compiled with the wider instruction sets. `step_rows::<true>`
@@ -181,5 +203,23 @@ mod x86 {
     #[target_feature(enable = "avx512f")]
     pub(super) fn outputs_avx512(d: &Discrete, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
         d.output_rows(x, u)
+    }
+
+    #[target_feature(enable = "avx2")]
+    pub(super) fn continuous_avx2(
+        c: &Continuous,
+        x: &[f64; NX],
+        u: &[f64; NU],
+    ) -> ([Lane; STATE_BLOCKS], Quad) {
+        c.derivative_rows(x, u)
+    }
+
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn continuous_avx512(
+        c: &Continuous,
+        x: &[f64; NX],
+        u: &[f64; NU],
+    ) -> ([Lane; STATE_BLOCKS], Quad) {
+        c.derivative_rows(x, u)
     }
 }

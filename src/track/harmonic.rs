@@ -68,11 +68,38 @@ impl HarmonicTrack {
     pub fn slope_at(&self, distance_m: f64) -> f64 {
         -self.amplitude_m * self.wavenumber_rad_per_m() * libm::sin(self.phase(distance_m))
     }
+    /// (eta(s) \[m\], d eta / ds \[m/m\]) with one phase and one `sincos`: the same bits
+    /// as [`Self::height_at`] and [`Self::slope_at`] for half the work (Model Exchange
+    /// asks for both under every axle at every evaluation).
+    pub fn height_and_slope_at(&self, distance_m: f64) -> (f64, f64) {
+        let (sin, cos) = libm::sincos(self.phase(distance_m));
+        (
+            self.amplitude_m * cos,
+            -self.amplitude_m * self.wavenumber_rad_per_m() * sin,
+        )
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn height_and_slope_together_are_the_same_bits_as_apart() {
+        let rail = HarmonicTrack::new(2e-3, 23.7).unwrap();
+        // every phase round the circle several times, then far down the line
+        let near = (0..20_000).map(|k| -50.0 + 0.00937 * k as f64);
+        let far = (0..2_000).map(|k| 1.7f64.powf(k as f64 / 80.0) * 1e3);
+        for s in near.chain(far) {
+            let (h, slope) = rail.height_and_slope_at(s);
+            assert_eq!(h.to_bits(), rail.height_at(s).to_bits(), "height at {s} m");
+            assert_eq!(
+                slope.to_bits(),
+                rail.slope_at(s).to_bits(),
+                "slope at {s} m"
+            );
+        }
+    }
 
     #[test]
     fn height_and_slope_follow_the_cosine() {

@@ -71,8 +71,7 @@ impl Coach {
             }
             TrackSource::Harmonic(rail) => {
                 for j in 0..N_AXLES {
-                    heights[j] = rail.height_at(at[j]);
-                    partials.per_distance[j] = rail.slope_at(at[j]);
+                    (heights[j], partials.per_distance[j]) = rail.height_and_slope_at(at[j]);
                 }
             }
             TrackSource::Random(rail) => {

@@ -254,7 +254,10 @@ impl Coach {
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
         Self::check_len("the state vector", x.len())?;
         self.part()?;
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        // every state checked without a branch (a solver calls this for every
+        // evaluation); the one to name is looked for only when one is not finite
+        if !x.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            let i = x.iter().position(|v| !v.is_finite()).unwrap_or_default();
             return Err(Error::Argument(format!(
                 "{} = {} is not allowed: a continuous state must be finite",
                 ContinuousState::all()[i].name(),
@@ -299,8 +302,7 @@ impl Coach {
         let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
         let layout = self.sim.layout();
         let dx: &mut [f64; NX] = (&mut out[..NX]).try_into().expect("NX derivatives");
-        layout.derivatives(&x, &u, dx);
-        let aw = layout.weighted(&x, &u);
+        let aw = layout.derivatives_and_weighted(&x, &u, dx);
         out[DISTANCE] = speed;
         for (o, a) in out[INTEGRALS..].iter_mut().zip(aw) {
             *o = a * a;
