@@ -72,16 +72,36 @@ pub struct Model {
     /// at 26 of them read several fields of 26 entries; these are small entries side by
     /// side.
     access: Vec<Access>,
-    /// The position of each simulator output in the coach's output vector, by value
-    /// reference (`NOT_SIM` for the other variables), so reading outputs is an index,
-    /// not a search: the usual read, of simulator outputs only, looks at one byte per
-    /// value reference.
-    sim_slot: Vec<u8>,
+    /// The last list of value references read as Reals, checked, and what it needs.
+    read_plan: ReadPlan,
+    /// The last list of value references set as Reals, checked, with what each sets.
+    write_plan: WritePlan,
 }
 
-/// `sim_slot` of a variable that is not a simulator output.
-const NOT_SIM: u8 = u8::MAX;
-const _: () = assert!(NY < NOT_SIM as usize);
+/// A checked list of value references for the Real getter: a master reads the same list
+/// at every step, and a list equal to the last one (the table never changes) needs
+/// neither its checks nor its lookups again.
+#[derive(Debug, Clone, Default)]
+struct ReadPlan {
+    /// The list as the host passed it (empty: no plan).
+    vrs: Vec<u32>,
+    /// What each reads.
+    access: Vec<Access>,
+    /// When every one is a simulator output: their positions in the output vector.
+    sim_slots: Option<Vec<u8>>,
+    any_output: bool,
+    any_state: bool,
+    any_derivative: bool,
+}
+
+/// A checked list of value references for the Real setter (see [`ReadPlan`]), valid
+/// before or after initialization as `before_init` says.
+#[derive(Debug, Clone, Default)]
+struct WritePlan {
+    vrs: Vec<u32>,
+    before_init: bool,
+    settings: Vec<Setting>,
+}
 
 /// How a variable is read and set through the Real functions, derived once from its
 /// table entry.
@@ -143,18 +163,12 @@ impl Model {
 
     fn with_coach(table: Vec<Variable>, coach: Coach) -> Self {
         let access: Vec<Access> = table.iter().map(Access::of).collect();
-        let sim_slot = access
-            .iter()
-            .map(|a| match a {
-                Access::SimOutput(k) => *k,
-                _ => NOT_SIM,
-            })
-            .collect();
         Self {
             coach,
             table,
             access,
-            sim_slot,
+            read_plan: ReadPlan::default(),
+            write_plan: WritePlan::default(),
         }
     }
 }
@@ -305,24 +319,51 @@ impl Model {
         vrs: &[u32],
         values: &[f64],
     ) -> Result<(), FmiError> {
+        let plan = &self.write_plan;
+        if vrs.is_empty() || plan.vrs != vrs || plan.before_init != before_init {
+            self.plan_write(names, before_init, vrs)?;
+        }
+        let settings = self
+            .write_plan
+            .settings
+            .iter()
+            .copied()
+            .zip(values.iter().copied());
+        Ok(self.coach.set_reals(settings)?)
+    }
+
+    /// Checks `vrs` for the Real setter and makes it the write plan (no plan when a
+    /// check fails).
+    fn plan_write(
+        &mut self,
+        names: &Names,
+        before_init: bool,
+        vrs: &[u32],
+    ) -> Result<(), FmiError> {
+        let plan = &mut self.write_plan;
+        plan.vrs.clear();
+        plan.settings.clear();
         no_duplicates(vrs)?;
         for vr in vrs {
-            match self.access.get(*vr as usize) {
-                Some(Access::Input(_) | Access::Parameter { fixed: false, .. }) => {}
-                Some(Access::Parameter { fixed: true, .. }) if before_init => {}
-                _ => return Err(self.unsettable_real(names, *vr, before_init)),
-            }
-        }
-        let access = &self.access;
-        let settings = vrs
-            .iter()
-            .zip(values)
-            .map(|(vr, v)| match access[*vr as usize] {
-                Access::Parameter { parameter, .. } => (Setting::Parameter(parameter), *v),
-                Access::Input(i) => (Setting::Input(i), *v),
-                other => unreachable!("a settable Real is a parameter or an input: {other:?}"),
+            plan.settings.push(match self.access.get(*vr as usize) {
+                Some(Access::Input(i)) => Setting::Input(*i),
+                Some(Access::Parameter {
+                    fixed: false,
+                    parameter,
+                }) => Setting::Parameter(*parameter),
+                Some(Access::Parameter {
+                    fixed: true,
+                    parameter,
+                }) if before_init => Setting::Parameter(*parameter),
+                _ => {
+                    plan.settings.clear();
+                    return Err(self.unsettable_real(names, *vr, before_init));
+                }
             });
-        Ok(self.coach.set_reals(settings)?)
+        }
+        plan.vrs.extend_from_slice(vrs);
+        plan.before_init = before_init;
+        Ok(())
     }
 
     /// Why `vr` cannot be set as a Real: the checks of the table in their order
@@ -343,40 +384,31 @@ impl Model {
         vrs: &[u32],
         out: &mut [f64],
     ) -> Result<(), FmiError> {
-        // the usual read (a master fetching the simulator outputs it connects): one byte
-        // per value reference to check, then the values straight from the coach's
-        // output vector
-        let slots = &self.sim_slot;
-        if !vrs.is_empty()
-            && vrs
-                .iter()
-                .all(|vr| slots.get(*vr as usize).is_some_and(|k| *k != NOT_SIM))
-        {
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        if self.read_plan.vrs != vrs {
+            self.plan_read(names, vrs)?;
+        }
+        let plan = &self.read_plan;
+        // the usual read (a master fetching the simulator outputs it connects): the
+        // values straight from the coach's output vector
+        if let Some(slots) = &plan.sim_slots {
             let y = self.coach.outputs()?;
-            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-                *o = y[slots[*vr as usize] as usize];
+            for (k, o) in slots.iter().zip(out.iter_mut()) {
+                *o = y[*k as usize];
             }
             return Ok(());
         }
-        let (mut any_output, mut any_state, mut any_derivative) = (false, false, false);
-        for vr in vrs {
-            match self.access.get(*vr as usize) {
-                None | Some(Access::Integer) => return Err(self.unreadable_real(names, *vr)),
-                Some(Access::SimOutput(_) | Access::Output(_)) => any_output = true,
-                Some(Access::Derivative(_)) => any_derivative = true,
-                Some(Access::State(_)) => any_state = true,
-                Some(Access::Parameter { .. } | Access::Input(_) | Access::Time) => {}
-            }
-        }
         // the outputs bring the coach up to date (in initialization mode the static
         // equilibrium under the inputs set so far), which the states are read from too
-        let y = if any_output || any_state {
+        let y = if plan.any_output || plan.any_state {
             *self.coach.outputs()?
         } else {
             [0.0; NY]
         };
         let mut dx = [0.0; N_CONTINUOUS_STATES];
-        if any_derivative {
+        if plan.any_derivative {
             if self.coach.is_continuous() {
                 self.coach.derivatives(&mut dx)?;
             } else {
@@ -385,8 +417,8 @@ impl Model {
                 }
             }
         }
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = match self.access[*vr as usize] {
+        for (access, o) in plan.access.iter().zip(out.iter_mut()) {
+            *o = match *access {
                 Access::SimOutput(k) => y[k as usize],
                 Access::Parameter { parameter, .. } => self.coach.parameter(parameter),
                 Access::Input(i) => self.coach.input(i),
@@ -394,9 +426,48 @@ impl Model {
                 Access::Time => self.coach.time_s(),
                 Access::State(s) => self.coach.continuous_state(s),
                 Access::Derivative(s) => dx[s.index()],
-                Access::Integer => unreachable!("checked above: a Real"),
+                Access::Integer => unreachable!("checked by plan_read: a Real"),
             };
         }
+        Ok(())
+    }
+
+    /// Checks `vrs` for the Real getter and makes it the read plan (no plan when a check
+    /// fails).
+    fn plan_read(&mut self, names: &Names, vrs: &[u32]) -> Result<(), FmiError> {
+        let plan = &mut self.read_plan;
+        plan.vrs.clear();
+        plan.access.clear();
+        let (mut any_output, mut any_state, mut any_derivative) = (false, false, false);
+        for vr in vrs {
+            let access = match self.access.get(*vr as usize) {
+                None | Some(Access::Integer) => {
+                    plan.access.clear();
+                    return Err(self.unreadable_real(names, *vr));
+                }
+                Some(a) => *a,
+            };
+            match access {
+                Access::SimOutput(_) | Access::Output(_) => any_output = true,
+                Access::Derivative(_) => any_derivative = true,
+                Access::State(_) => any_state = true,
+                _ => {}
+            }
+            plan.access.push(access);
+        }
+        let slots: Option<Vec<u8>> = plan
+            .access
+            .iter()
+            .map(|a| match a {
+                Access::SimOutput(k) => Some(*k),
+                _ => None,
+            })
+            .collect();
+        plan.sim_slots = slots;
+        plan.any_output = any_output;
+        plan.any_state = any_state;
+        plan.any_derivative = any_derivative;
+        plan.vrs.extend_from_slice(vrs);
         Ok(())
     }
 
