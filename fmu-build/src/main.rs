@@ -2,7 +2,8 @@
 //! model descriptions, the C headers and the documentation, zips
 //! `target/fmu/railride.fmu` (FMI 2.0) and `target/fmu/railride-fmi3.fmu` (FMI 3.0)
 //! around the same libraries, validates what it wrote before reporting success, and
-//! lays out the FMI cross-check folders of the FMI 2.0 FMU in `target/fmu/cross-check/`.
+//! lays out the FMI cross-check folders of the FMI 2.0 FMU (Co-Simulation and Model
+//! Exchange, each platform it carries) in `target/fmu/cross-check/`.
 //!
 //! ```text
 //! fmu-build                      the native platform (x86_64-linux) only
@@ -202,7 +203,7 @@ fn entries(
 }
 
 /// Builds `platforms`, writes the generated files and both FMUs, and the FMI 2.0 FMU's
-/// cross-check folders.
+/// cross-check folders for both of its interfaces.
 fn package(platforms: &[Platform]) -> Result<Vec<PathBuf>> {
     let root = workspace_root();
     let built = platform::build(&root, platforms)?;
@@ -239,7 +240,7 @@ fn package(platforms: &[Platform]) -> Result<Vec<PathBuf>> {
         &dir.join("cross-check"),
         &fmu,
         &folders,
-        &[cross_check::Interface::CoSimulation],
+        &cross_check::Interface::ALL,
     )?;
     for b in &built {
         println!(
