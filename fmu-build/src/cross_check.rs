@@ -58,8 +58,8 @@ pub const REL_TOL: f64 = 1e-6;
 /// What a Model Exchange master's solver at [`REL_TOL`] is expected to meet: the largest
 /// difference from the `me` reference over every output, relative to the output's peak.
 /// A tolerance bounds the local error of a step, not the global error of a run: CVode
-/// (fmpy's) at 1e-6 ends 7e-5 of the peak away (in the carbody's bending rate, the fastest
-/// mode), so 1e-3 leaves a solver with a looser error control a factor of ten, and is
+/// (fmpy's) at 1e-6 ends 7e-5 of the peak away (in the carbody's bending rate
+/// `rates.T_c`), so 1e-3 leaves a solver with a looser error control a factor of ten, and is
 /// still 200 times below the 0.24 by which the held-input solution misses (stated in the
 /// ReadMe; hosts/tests/host_cross_check.rs checks fmpy's CVode against it).
 pub const ME_TOLERANCE: f64 = 1e-3;
