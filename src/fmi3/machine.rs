@@ -443,6 +443,11 @@ impl Function {
         State::ALL.iter().any(|s| self.allowed_in(interface, *s))
     }
 
+    /// The functions FMI 3.0 gives Co-Simulation for its optional Event Mode.
+    fn is_event_mode_function(self) -> bool {
+        matches!(self, F::EnterEventMode | F::UpdateDiscreteStates)
+    }
+
     /// Why railride does not offer the function, if it offers it in neither interface.
     pub fn unsupported(self) -> Option<&'static str> {
         UNSUPPORTED
@@ -459,6 +464,13 @@ impl Function {
         let name = self.c_name();
         Some(if let Some(why) = self.unsupported() {
             format!("{name}: {why}")
+        } else if interface == Interface::CoSimulation && self.is_event_mode_function() {
+            // FMI 3.0 offers these to Co-Simulation too, in Event Mode, which railride's
+            // Co-Simulation does not have
+            format!(
+                "{name} needs Event Mode: this Co-Simulation FMU has none (hasEventMode = \
+                 false; inputs are exact over each step without events)"
+            )
         } else if !self.belongs_to(interface) {
             let other = match interface {
                 Interface::CoSimulation => Interface::ModelExchange,
@@ -534,5 +546,25 @@ mod tests {
         assert!(why.contains("CoSimulation function"), "{why}");
         let why = Function::GetClock.refusal(ME, EventMode).unwrap();
         assert!(why.contains("no clocks"), "{why}");
+    }
+
+    /// fmi3EnterEventMode and fmi3UpdateDiscreteStates are Co-Simulation functions too
+    /// in FMI 3.0 (with Event Mode): a Co-Simulation instance says it has no Event Mode,
+    /// not that they belong to Model Exchange; a Model Exchange-only function still
+    /// names its interface.
+    #[test]
+    fn co_simulation_refuses_event_mode_by_naming_it() {
+        for f in [Function::EnterEventMode, Function::UpdateDiscreteStates] {
+            for s in State::of(CS) {
+                let why = f.refusal(CS, *s).unwrap();
+                assert!(why.contains("needs Event Mode"), "{f:?} {s:?}: {why}");
+                assert!(!why.contains("ModelExchange function"), "{why}");
+            }
+            assert!(f.allowed_in(ME, EventMode), "{f:?}");
+        }
+        let why = Function::GetContinuousStateDerivatives
+            .refusal(CS, State::StepMode)
+            .unwrap();
+        assert!(why.contains("is a ModelExchange function"), "{why}");
     }
 }
