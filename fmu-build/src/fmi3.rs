@@ -103,6 +103,28 @@ pub const FUNCTIONS: [&str; 75] = [
 /// The FMI 3.0 model description, as the XML text that goes into the FMU.
 pub fn model_description() -> String {
     let vars = table_with_time();
+    // The continuous states' nominals go through declared types, one per unit and
+    // nominal: FMI 3.0 allows `nominal` on the variable too, but the fmi crate's 0.8
+    // schema (a host the tests run) refuses that attribute on a Float64 variable while it
+    // reads it on a Float64Type; a variable without its own nominal has its declared
+    // type's, so every host gets them either way, and fmi3GetNominalsOfContinuousStates
+    // gives the same numbers.
+    let nominal = crate::nominals();
+    let mut float64_types: Vec<Float64Type> = Vec::new();
+    let mut declared_type = |unit: &str, nominal: f64| {
+        let name = format!(
+            "{}.nominal_{nominal:e}",
+            if unit.is_empty() { "1" } else { unit }
+        );
+        if !float64_types.iter().any(|t| t.name == name) {
+            float64_types.push(Float64Type {
+                name: name.clone(),
+                unit: (!unit.is_empty()).then(|| unit.into()),
+                nominal,
+            });
+        }
+        name
+    };
     // the value reference of each state, for the `derivative` attributes
     let state_vr = |slot| {
         vars.iter()
@@ -138,9 +160,12 @@ pub fn model_description() -> String {
                     display_unit: v.display_unit.map(Into::into),
                     min,
                     max,
-                    // not written: the fmi crate's FMI 3.0 schema (0.8) refuses the
-                    // attribute; hosts get them from fmi3GetNominalsOfContinuousStates
+                    // in the declared type (above)
                     nominal: None,
+                    declared_type: match v.binding {
+                        Binding::State(slot) => Some(declared_type(v.unit, nominal[slot.index()])),
+                        _ => None,
+                    },
                     start: v.start,
                     derivative: match v.binding {
                         Binding::Derivative(slot) => Some(state_vr(slot)),
@@ -247,6 +272,7 @@ pub fn model_description() -> String {
             units: unit_definitions(),
         },
         type_definitions: TypeDefinitions {
+            float64_types,
             enumeration_types: vec![EnumerationType {
                 name: TRACK_SOURCE_TYPE.0.into(),
                 items: TRACK_SOURCE_TYPE

@@ -98,8 +98,22 @@ pub struct CoSimulation {
 /// `<TypeDefinitions>`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TypeDefinitions {
+    #[serde(rename = "Float64Type", default)]
+    pub float64_types: Vec<Float64Type>,
     #[serde(rename = "EnumerationType")]
     pub enumeration_types: Vec<EnumerationType>,
+}
+
+/// `<Float64Type>`: the continuous states' nominal values travel in declared types (see
+/// `fmi3::model_description`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Float64Type {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    pub unit: Option<String>,
+    #[serde(rename = "@nominal")]
+    pub nominal: f64,
 }
 
 /// `<EnumerationType>`.
@@ -180,6 +194,8 @@ macro_rules! variable {
 variable!(
     /// `<Float64>`.
     Float64 {
+        #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
+        declared_type: Option<String>,
         #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
         unit: Option<String>,
         #[serde(rename = "@displayUnit", default, skip_serializing_if = "Option::is_none")]

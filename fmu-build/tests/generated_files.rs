@@ -306,6 +306,34 @@ fn fmi3_model_description_has_the_fmi2_variables_with_fmi3_types_and_words() {
         md.model_structure.initial_unknowns.len(),
         md.model_structure.outputs.len() + 2 * railride::coach::N_CONTINUOUS_STATES
     );
+    // each continuous state's nominal comes through its declared Float64Type: the
+    // nominal of the FMI 2.0 description's state of the same name, in the same unit
+    let types = &md.type_definitions.float64_types;
+    let mut states = 0;
+    for (sv, v2) in vars.iter().filter_map(|sv| match sv {
+        Variable::Float64(f) => two
+            .model_variables
+            .variables
+            .iter()
+            .find(|v2| v2.name == f.name)
+            .map(|v2| (f, v2)),
+        _ => None,
+    }) {
+        let nominal2 = v2.real.as_ref().and_then(|r| r.nominal);
+        match &sv.declared_type {
+            Some(name) => {
+                let t = types
+                    .iter()
+                    .find(|t| &t.name == name)
+                    .unwrap_or_else(|| panic!("{}: no type {name}", sv.name));
+                assert_eq!(Some(t.nominal), nominal2, "{}", sv.name);
+                assert_eq!(t.unit, sv.unit, "{}", sv.name);
+                states += 1;
+            }
+            None => assert_eq!(nominal2, None, "{} has a nominal in FMI 2.0", sv.name),
+        }
+    }
+    assert_eq!(states, railride::coach::N_CONTINUOUS_STATES);
     let me = &md.model_exchange;
     assert!(me.needs_completed_integrator_step && !me.provides_evaluate_discrete_states);
     assert!(me.can_serialize_fmu_state && me.provides_directional_derivatives);
