@@ -88,6 +88,17 @@ fn the_library_exports_exactly_the_fmi2_and_the_fmi3_functions() {
     exported.sort();
     let expected = fmi_exports_sorted();
     assert_eq!(exported, expected);
+    // the lists fmu-build checks every platform's library against are the headers' too
+    let mut listed: Vec<String> = fmu_build::FMI2_FUNCTIONS
+        .iter()
+        .chain(fmu_build::fmi3::FUNCTIONS.iter())
+        .map(|s| s.to_string())
+        .collect();
+    listed.sort();
+    assert_eq!(
+        listed, expected,
+        "fmu-build's FMI2_FUNCTIONS / fmi3::FUNCTIONS"
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     for f in expected.iter() {
         assert!(

@@ -293,77 +293,37 @@ pub fn run_under_valgrind(exe: &Path, args: &[String]) -> (String, String) {
     (stdout, stderr)
 }
 
-/// The 44 names of the FMI 2.0 standard (common, co-simulation and model exchange
-/// functions).
-pub fn fmi2_functions() -> [&'static str; 44] {
-    [
-        "fmi2GetTypesPlatform",
-        "fmi2GetVersion",
-        "fmi2SetDebugLogging",
-        "fmi2Instantiate",
-        "fmi2FreeInstance",
-        "fmi2SetupExperiment",
-        "fmi2EnterInitializationMode",
-        "fmi2ExitInitializationMode",
-        "fmi2Terminate",
-        "fmi2Reset",
-        "fmi2GetReal",
-        "fmi2GetInteger",
-        "fmi2GetBoolean",
-        "fmi2GetString",
-        "fmi2SetReal",
-        "fmi2SetInteger",
-        "fmi2SetBoolean",
-        "fmi2SetString",
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-        "fmi2GetDirectionalDerivative",
-        "fmi2SetRealInputDerivatives",
-        "fmi2GetRealOutputDerivatives",
-        "fmi2DoStep",
-        "fmi2CancelStep",
-        "fmi2GetStatus",
-        "fmi2GetRealStatus",
-        "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus",
-        "fmi2GetStringStatus",
-        "fmi2EnterEventMode",
-        "fmi2NewDiscreteStates",
-        "fmi2EnterContinuousTimeMode",
-        "fmi2CompletedIntegratorStep",
-        "fmi2SetTime",
-        "fmi2SetContinuousStates",
-        "fmi2GetEventIndicators",
-        "fmi2GetContinuousStates",
-        "fmi2GetDerivatives",
-        "fmi2GetNominalsOfContinuousStates",
-    ]
+/// Every function the standard's fmi2Functions.h (fmpy's copy) declares
+/// (`FMI2_Export fmi2XTYPE fmi2X;`), read from the header itself.
+pub fn fmi2_functions() -> Vec<String> {
+    declared_functions("fmi2Functions.h", "FMI2_Export ", 44)
 }
 
 /// Every function the standard's fmi3Functions.h (fmpy's copy) declares
 /// (`FMI3_Export fmi3XTYPE fmi3X;`), read from the header itself.
 pub fn fmi3_functions() -> Vec<String> {
-    let header = std::fs::read_to_string(fmpy_dir().join("c-code/fmi3Functions.h")).unwrap();
-    let names: Vec<String> = header
+    declared_functions("fmi3Functions.h", "FMI3_Export ", 75)
+}
+
+/// The functions `header` in fmpy's c-code declares with `export` (`export XTYPE X;`):
+/// `expected` of them.
+fn declared_functions(header: &str, export: &str, expected: usize) -> Vec<String> {
+    let text = std::fs::read_to_string(fmpy_dir().join("c-code").join(header)).unwrap();
+    let names: Vec<String> = text
         .lines()
-        .filter_map(|l| l.trim().strip_prefix("FMI3_Export "))
+        .filter_map(|l| l.trim().strip_prefix(export))
         .filter_map(|l| l.split_whitespace().nth(1))
         .filter_map(|n| n.strip_suffix(';'))
         .map(String::from)
         .collect();
-    assert_eq!(names.len(), 75, "fmi3Functions.h declares {names:?}");
+    assert_eq!(names.len(), expected, "{header} declares {names:?}");
     names
 }
 
 /// Every function the library exports, sorted: the FMI 2.0 and the FMI 3.0 functions.
 pub fn fmi_exports_sorted() -> Vec<String> {
     let mut names: Vec<String> = fmi2_functions()
-        .iter()
-        .map(|s| s.to_string())
+        .into_iter()
         .chain(fmi3_functions())
         .collect();
     names.sort();
