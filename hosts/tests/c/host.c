@@ -1,7 +1,7 @@
 /* A plain C11 FMI 2.0 co-simulation host for railride (the host tests run it under
  * valgrind on linux64, and on win64 under wine and aarch64-linux under qemu). It includes
  * the official FMI 2.0 headers and the generated railride.h, so the generated declarations
- * must agree with the standard's; it loads the library (library.h), runs two instances,
+ * must agree with the standard's; it loads the library (common.h), runs two instances,
  * saves, serializes and restores states, exercises error paths, and checks results:
  * linearity between the instances and bit-identical replays after a restore. It prints
  * the outputs' and the serialized state's bits, which must be the same on every platform.
@@ -10,7 +10,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,42 +17,7 @@
 #include "fmi2Functions.h"
 #include "railride.h"
 
-#include "library.h"
-
-/* The generated declarations have the standard's function types (checked at compile
- * time without referencing the symbols: sizeof does not evaluate its operand). */
-#define SAME_TYPE(name) (void)sizeof((name##TYPE *)0 == &name)
-
-static int failures = 0;
-static int checks = 0;
-static int errors_logged = 0;
-
-#define CHECK(cond, ...)                                                                   \
-    do {                                                                                   \
-        checks++;                                                                          \
-        if (!(cond)) {                                                                     \
-            failures++;                                                                    \
-            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__);                         \
-            fprintf(stderr, __VA_ARGS__);                                                  \
-            fprintf(stderr, "\n");                                                         \
-        }                                                                                  \
-    } while (0)
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
-                   fmi2String category, fmi2String message, ...) {
-    char text[2048];
-    va_list args;
-    (void)env;
-    va_start(args, message);
-    vsnprintf(text, sizeof text, message, args);
-    va_end(args);
-    if (status >= fmi2Error) {
-        errors_logged++;
-    }
-    if (getenv("RAILRIDE_HOST_VERBOSE")) {
-        fprintf(stderr, "[%s] %s (%d): %s\n", name ? name : "?", category, (int)status, text);
-    }
-}
+#include "common.h"
 
 typedef struct {
     fmi2GetVersionTYPE *GetVersion;
@@ -78,23 +42,8 @@ typedef struct {
     fmi2GetDirectionalDerivativeTYPE *GetDirectionalDerivative;
 } Api;
 
-static void *load(library_t lib, const char *name) {
-    void *sym = library_symbol(lib, name);
-    CHECK(sym != NULL, "symbol %s is missing", name);
-    return sym;
-}
-
-/* memcpy: ISO C has no conversion from object pointers to function pointers. */
-#define LOAD(field, name)                                                                  \
-    do {                                                                                   \
-        void *sym = load(lib, name);                                                       \
-        memcpy(&api.field, &sym, sizeof api.field);                                        \
-    } while (0)
-
 #define N_MAX 64
 #define H 1e-3
-
-static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 
 static fmi2Component start(const Api *api, const char *name, const char *guid,
                            unsigned vr_eta, double eta0) {
@@ -178,26 +127,26 @@ int main(int argc, char **argv) {
     if (!lib) {
         return 2;
     }
-    LOAD(GetVersion, "fmi2GetVersion");
-    LOAD(GetTypesPlatform, "fmi2GetTypesPlatform");
-    LOAD(Instantiate, "fmi2Instantiate");
-    LOAD(FreeInstance, "fmi2FreeInstance");
-    LOAD(SetupExperiment, "fmi2SetupExperiment");
-    LOAD(EnterInitializationMode, "fmi2EnterInitializationMode");
-    LOAD(ExitInitializationMode, "fmi2ExitInitializationMode");
-    LOAD(Terminate, "fmi2Terminate");
-    LOAD(Reset, "fmi2Reset");
-    LOAD(GetReal, "fmi2GetReal");
-    LOAD(SetReal, "fmi2SetReal");
-    LOAD(GetFMUstate, "fmi2GetFMUstate");
-    LOAD(SetFMUstate, "fmi2SetFMUstate");
-    LOAD(FreeFMUstate, "fmi2FreeFMUstate");
-    LOAD(SerializedFMUstateSize, "fmi2SerializedFMUstateSize");
-    LOAD(SerializeFMUstate, "fmi2SerializeFMUstate");
-    LOAD(DeSerializeFMUstate, "fmi2DeSerializeFMUstate");
-    LOAD(DoStep, "fmi2DoStep");
-    LOAD(SetRealInputDerivatives, "fmi2SetRealInputDerivatives");
-    LOAD(GetDirectionalDerivative, "fmi2GetDirectionalDerivative");
+    LOAD_FMI2(lib, api, GetVersion);
+    LOAD_FMI2(lib, api, GetTypesPlatform);
+    LOAD_FMI2(lib, api, Instantiate);
+    LOAD_FMI2(lib, api, FreeInstance);
+    LOAD_FMI2(lib, api, SetupExperiment);
+    LOAD_FMI2(lib, api, EnterInitializationMode);
+    LOAD_FMI2(lib, api, ExitInitializationMode);
+    LOAD_FMI2(lib, api, Terminate);
+    LOAD_FMI2(lib, api, Reset);
+    LOAD_FMI2(lib, api, GetReal);
+    LOAD_FMI2(lib, api, SetReal);
+    LOAD_FMI2(lib, api, GetFMUstate);
+    LOAD_FMI2(lib, api, SetFMUstate);
+    LOAD_FMI2(lib, api, FreeFMUstate);
+    LOAD_FMI2(lib, api, SerializedFMUstateSize);
+    LOAD_FMI2(lib, api, SerializeFMUstate);
+    LOAD_FMI2(lib, api, DeSerializeFMUstate);
+    LOAD_FMI2(lib, api, DoStep);
+    LOAD_FMI2(lib, api, SetRealInputDerivatives);
+    LOAD_FMI2(lib, api, GetDirectionalDerivative);
     if (failures) {
         return 1;
     }
@@ -235,12 +184,7 @@ int main(int argc, char **argv) {
     CHECK(bad == 0, "%d outputs are not linear in the input", bad);
     print_digest("outputs of a, steps 1-1000:", digest_rows(ya[0], 1000, N_MAX, n_out));
     print_digest("outputs of b, steps 1-1000:", digest_rows(yb[0], 1000, N_MAX, n_out));
-    printf("outputs of a after step 1000:");
-    for (i = 0; i < n_out; i++) {
-        printf(" ");
-        print_hex64(bits_of(ya[999][i]));
-    }
-    printf("\n");
+    print_bits("outputs of a after step 1000:", ya[999], n_out);
     CHECK(largest > 1e-3, "the carbody does not move (|acc_C| <= %g)", largest);
 
     /* save a, serialize it, continue, restore, replay: bit-identical */
@@ -296,6 +240,5 @@ int main(int argc, char **argv) {
     api.FreeInstance(b);
     free(bytes);
     library_close(lib);
-    printf("host: %d checks, %d failed\n", checks, failures);
-    return failures == 0 ? 0 : 1;
+    return summary("host");
 }

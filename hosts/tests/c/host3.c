@@ -3,11 +3,12 @@
  * under qemu). It includes the official FMI 3.0 headers and the generated
  * railride_fmi3.h, so the generated declarations must agree with the standard's (the
  * compiler sees both; SAME_TYPE checks each of the 75 functions against its TYPE); it
- * loads the library (library.h), runs two instances, saves, serializes and restores
+ * loads the library (common.h), runs two instances, saves, serializes and restores
  * states, exercises error paths and the refusals of what railride does not offer, and
  * checks results: linearity between the instances, bit-identical replays after a
- * restore, and that Model Exchange and Scheduled Execution instantiate to NULL. It prints
- * the outputs' and the serialized state's bits, which must be the same on every platform.
+ * restore, and that Scheduled Execution instantiates to NULL and Model Exchange does not.
+ * It prints the outputs' and the serialized state's bits, which must be the same on every
+ * platform.
  *
  * usage: host3 LIBRARY TOKEN VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS VR_ZETA VR_SOURCE
  */
@@ -20,38 +21,7 @@
 #include "fmi3Functions.h"
 #include "railride_fmi3.h"
 
-#include "library.h"
-
-/* The generated declarations have the standard's function types (checked at compile
- * time without referencing the symbols: sizeof does not evaluate its operand). */
-#define SAME_TYPE(name) (void)sizeof((name##TYPE *)0 == &name)
-
-static int failures = 0;
-static int checks = 0;
-static int errors_logged = 0;
-
-#define CHECK(cond, ...)                                                                   \
-    do {                                                                                   \
-        checks++;                                                                          \
-        if (!(cond)) {                                                                     \
-            failures++;                                                                    \
-            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__);                         \
-            fprintf(stderr, __VA_ARGS__);                                                  \
-            fprintf(stderr, "\n");                                                         \
-        }                                                                                  \
-    } while (0)
-
-/* FMI 3.0's logger is not variadic: the message is a plain string. */
-static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category,
-                   fmi3String message) {
-    (void)env;
-    if (status >= fmi3Error) {
-        errors_logged++;
-    }
-    if (getenv("RAILRIDE_HOST_VERBOSE")) {
-        fprintf(stderr, "%s (%d): %s\n", category, (int)status, message);
-    }
-}
+#include "common.h"
 
 typedef struct {
     fmi3GetVersionTYPE *GetVersion;
@@ -81,25 +51,12 @@ typedef struct {
     fmi3GetContinuousStatesTYPE *GetContinuousStates;
 } Api;
 
-static void *load(library_t lib, const char *name) {
-    void *sym = library_symbol(lib, name);
-    CHECK(sym != NULL, "symbol %s is missing", name);
-    return sym;
-}
-
-/* memcpy: ISO C has no conversion from object pointers to function pointers. */
-#define LOAD(field, name)                                                                  \
-    do {                                                                                   \
-        void *sym = load(lib, name);                                                       \
-        memcpy(&api.field, &sym, sizeof api.field);                                        \
-    } while (0)
-
 #define N_MAX 64
 #define H 1e-3
 
 static fmi3Instance instantiate(const Api *api, const char *name, const char *token) {
     return api->InstantiateCoSimulation(name, token, NULL, fmi3False, fmi3False, fmi3False,
-                                        fmi3False, NULL, 0, NULL, logger, NULL);
+                                        fmi3False, NULL, 0, NULL, logger3, NULL);
 }
 
 static fmi3Instance start(const Api *api, const char *name, const char *token,
@@ -265,31 +222,31 @@ int main(int argc, char **argv) {
     if (!lib) {
         return 2;
     }
-    LOAD(GetVersion, "fmi3GetVersion");
-    LOAD(InstantiateCoSimulation, "fmi3InstantiateCoSimulation");
-    LOAD(InstantiateModelExchange, "fmi3InstantiateModelExchange");
-    LOAD(InstantiateScheduledExecution, "fmi3InstantiateScheduledExecution");
-    LOAD(FreeInstance, "fmi3FreeInstance");
-    LOAD(EnterInitializationMode, "fmi3EnterInitializationMode");
-    LOAD(ExitInitializationMode, "fmi3ExitInitializationMode");
-    LOAD(Terminate, "fmi3Terminate");
-    LOAD(Reset, "fmi3Reset");
-    LOAD(GetFloat64, "fmi3GetFloat64");
-    LOAD(SetFloat64, "fmi3SetFloat64");
-    LOAD(GetInt64, "fmi3GetInt64");
-    LOAD(SetInt64, "fmi3SetInt64");
-    LOAD(GetFMUState, "fmi3GetFMUState");
-    LOAD(SetFMUState, "fmi3SetFMUState");
-    LOAD(FreeFMUState, "fmi3FreeFMUState");
-    LOAD(SerializedFMUStateSize, "fmi3SerializedFMUStateSize");
-    LOAD(SerializeFMUState, "fmi3SerializeFMUState");
-    LOAD(DeserializeFMUState, "fmi3DeserializeFMUState");
-    LOAD(DoStep, "fmi3DoStep");
-    LOAD(GetDirectionalDerivative, "fmi3GetDirectionalDerivative");
-    LOAD(GetAdjointDerivative, "fmi3GetAdjointDerivative");
-    LOAD(GetClock, "fmi3GetClock");
-    LOAD(EnterEventMode, "fmi3EnterEventMode");
-    LOAD(GetContinuousStates, "fmi3GetContinuousStates");
+    LOAD_FMI3(lib, api, GetVersion);
+    LOAD_FMI3(lib, api, InstantiateCoSimulation);
+    LOAD_FMI3(lib, api, InstantiateModelExchange);
+    LOAD_FMI3(lib, api, InstantiateScheduledExecution);
+    LOAD_FMI3(lib, api, FreeInstance);
+    LOAD_FMI3(lib, api, EnterInitializationMode);
+    LOAD_FMI3(lib, api, ExitInitializationMode);
+    LOAD_FMI3(lib, api, Terminate);
+    LOAD_FMI3(lib, api, Reset);
+    LOAD_FMI3(lib, api, GetFloat64);
+    LOAD_FMI3(lib, api, SetFloat64);
+    LOAD_FMI3(lib, api, GetInt64);
+    LOAD_FMI3(lib, api, SetInt64);
+    LOAD_FMI3(lib, api, GetFMUState);
+    LOAD_FMI3(lib, api, SetFMUState);
+    LOAD_FMI3(lib, api, FreeFMUState);
+    LOAD_FMI3(lib, api, SerializedFMUStateSize);
+    LOAD_FMI3(lib, api, SerializeFMUState);
+    LOAD_FMI3(lib, api, DeserializeFMUState);
+    LOAD_FMI3(lib, api, DoStep);
+    LOAD_FMI3(lib, api, GetDirectionalDerivative);
+    LOAD_FMI3(lib, api, GetAdjointDerivative);
+    LOAD_FMI3(lib, api, GetClock);
+    LOAD_FMI3(lib, api, EnterEventMode);
+    LOAD_FMI3(lib, api, GetContinuousStates);
     if (failures) {
         return 1;
     }
@@ -299,15 +256,15 @@ int main(int argc, char **argv) {
     k = errors_logged;
     CHECK(instantiate(&api, "x", "{wrong}") == NULL, "a wrong token is accepted");
     CHECK(api.InstantiateModelExchange("x", "{wrong}", NULL, fmi3False, fmi3False, NULL,
-                                       logger) == NULL,
+                                       logger3) == NULL,
           "a wrong token is accepted in Model Exchange");
-    CHECK(api.InstantiateScheduledExecution("x", token, NULL, fmi3False, fmi3False, NULL, logger,
+    CHECK(api.InstantiateScheduledExecution("x", token, NULL, fmi3False, fmi3False, NULL, logger3,
                                             NULL, NULL, NULL) == NULL,
           "Scheduled Execution is accepted");
     CHECK(errors_logged == k + 3, "no log line for a rejected instantiation");
     {
         fmi3Instance me =
-            api.InstantiateModelExchange("m", token, NULL, fmi3False, fmi3False, NULL, logger);
+            api.InstantiateModelExchange("m", token, NULL, fmi3False, fmi3False, NULL, logger3);
         CHECK(me != NULL, "Model Exchange is refused");
         if (me) {
             api.FreeInstance(me);
@@ -337,12 +294,7 @@ int main(int argc, char **argv) {
     CHECK(bad == 0, "%d outputs are not linear in the input", bad);
     print_digest("outputs of a, steps 1-1000:", digest_rows(ya[0], 1000, N_MAX, n_out));
     print_digest("outputs of b, steps 1-1000:", digest_rows(yb[0], 1000, N_MAX, n_out));
-    printf("outputs of a after step 1000:");
-    for (i = 0; i < n_out; i++) {
-        printf(" ");
-        print_hex64(bits_of(ya[999][i]));
-    }
-    printf("\n");
+    print_bits("outputs of a after step 1000:", ya[999], n_out);
     CHECK(largest > 1e-3, "the carbody does not move (|acc_C| <= %g)", largest);
 
     /* the directional and adjoint derivatives of acc_C by eta_1 agree */
@@ -426,6 +378,5 @@ int main(int argc, char **argv) {
     api.FreeInstance(b);
     free(bytes);
     library_close(lib);
-    printf("host3: %d checks, %d failed\n", checks, failures);
-    return failures == 0 ? 0 : 1;
+    return summary("host3");
 }

@@ -14,7 +14,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,42 +21,8 @@
 #include "fmi2Functions.h"
 #include "railride.h"
 
-#include "library.h"
+#include "common.h"
 
-static int failures = 0;
-static int checks = 0;
-static int errors_logged = 0;
-
-#define CHECK(cond, ...)                                                                   \
-    do {                                                                                   \
-        checks++;                                                                          \
-        if (!(cond)) {                                                                     \
-            failures++;                                                                    \
-            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__);                         \
-            fprintf(stderr, __VA_ARGS__);                                                  \
-            fprintf(stderr, "\n");                                                         \
-        }                                                                                  \
-    } while (0)
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
-                   fmi2String category, fmi2String message, ...) {
-    char text[4096];
-    va_list args;
-    (void)env;
-    (void)name;
-    (void)category;
-    va_start(args, message);
-    vsnprintf(text, sizeof text, message, args);
-    va_end(args);
-    if (status >= fmi2Error) {
-        errors_logged++;
-    }
-    if (getenv("RAILRIDE_HOST_VERBOSE")) {
-        fprintf(stderr, "%s\n", text);
-    }
-}
-
-static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 static const fmi2CallbackFunctions no_logger = {NULL, NULL, NULL, NULL, NULL};
 
 typedef struct {
@@ -82,13 +47,6 @@ typedef struct {
     fmi2SetDebugLoggingTYPE *SetDebugLogging;
     fmi2GetStringStatusTYPE *GetStringStatus;
 } Api;
-
-#define LOAD(field, name)                                                                  \
-    do {                                                                                   \
-        void *sym = library_symbol(lib, name);                                             \
-        CHECK(sym != NULL, "symbol %s is missing", name);                                  \
-        memcpy(&api.field, &sym, sizeof api.field);                                        \
-    } while (0)
 
 #define H 1e-3
 #define N_MAX 128
@@ -148,26 +106,26 @@ int main(int argc, char **argv) {
     if (!lib) {
         return 2;
     }
-    LOAD(Instantiate, "fmi2Instantiate");
-    LOAD(FreeInstance, "fmi2FreeInstance");
-    LOAD(SetupExperiment, "fmi2SetupExperiment");
-    LOAD(EnterInitializationMode, "fmi2EnterInitializationMode");
-    LOAD(ExitInitializationMode, "fmi2ExitInitializationMode");
-    LOAD(Terminate, "fmi2Terminate");
-    LOAD(Reset, "fmi2Reset");
-    LOAD(GetReal, "fmi2GetReal");
-    LOAD(SetReal, "fmi2SetReal");
-    LOAD(GetInteger, "fmi2GetInteger");
-    LOAD(GetFMUstate, "fmi2GetFMUstate");
-    LOAD(SetFMUstate, "fmi2SetFMUstate");
-    LOAD(FreeFMUstate, "fmi2FreeFMUstate");
-    LOAD(SerializedFMUstateSize, "fmi2SerializedFMUstateSize");
-    LOAD(SerializeFMUstate, "fmi2SerializeFMUstate");
-    LOAD(DeSerializeFMUstate, "fmi2DeSerializeFMUstate");
-    LOAD(DoStep, "fmi2DoStep");
-    LOAD(CancelStep, "fmi2CancelStep");
-    LOAD(SetDebugLogging, "fmi2SetDebugLogging");
-    LOAD(GetStringStatus, "fmi2GetStringStatus");
+    LOAD_FMI2(lib, api, Instantiate);
+    LOAD_FMI2(lib, api, FreeInstance);
+    LOAD_FMI2(lib, api, SetupExperiment);
+    LOAD_FMI2(lib, api, EnterInitializationMode);
+    LOAD_FMI2(lib, api, ExitInitializationMode);
+    LOAD_FMI2(lib, api, Terminate);
+    LOAD_FMI2(lib, api, Reset);
+    LOAD_FMI2(lib, api, GetReal);
+    LOAD_FMI2(lib, api, SetReal);
+    LOAD_FMI2(lib, api, GetInteger);
+    LOAD_FMI2(lib, api, GetFMUstate);
+    LOAD_FMI2(lib, api, SetFMUstate);
+    LOAD_FMI2(lib, api, FreeFMUstate);
+    LOAD_FMI2(lib, api, SerializedFMUstateSize);
+    LOAD_FMI2(lib, api, SerializeFMUstate);
+    LOAD_FMI2(lib, api, DeSerializeFMUstate);
+    LOAD_FMI2(lib, api, DoStep);
+    LOAD_FMI2(lib, api, CancelStep);
+    LOAD_FMI2(lib, api, SetDebugLogging);
+    LOAD_FMI2(lib, api, GetStringStatus);
     if (failures) {
         return 1;
     }
@@ -199,9 +157,7 @@ int main(int argc, char **argv) {
     CHECK(api.GetFMUstate(c, &saved) == fmi2OK, "save");
     CHECK(api.GetFMUstate(c, &other) == fmi2OK, "save another");
     CHECK(api.GetReal(c, vrs, n_out, before) == fmi2OK, "read");
-    printf("outputs after 100 steps: ");
-    print_hex64(fnv1a(FNV_OFFSET, before, n_out * sizeof before[0]));
-    printf("\n");
+    print_digest("outputs after 100 steps:", fnv1a(FNV_OFFSET, before, n_out * sizeof before[0]));
     k = errors_logged;
     refused = 0;
 #define REFUSED(call)                                                                      \
@@ -244,9 +200,8 @@ int main(int argc, char **argv) {
     bytes = malloc(size);
     bad = malloc(size + 64);
     CHECK(api.SerializeFMUstate(c, saved, bytes, size) == fmi2OK, "serialize");
-    printf("serialized state: %lu bytes, FNV-1a ", (unsigned long)size);
-    print_hex64(fnv1a(FNV_OFFSET, bytes, size));
-    printf("\n");
+    printf("serialized state: %lu bytes, ", (unsigned long)size);
+    print_digest("FNV-1a", fnv1a(FNV_OFFSET, bytes, size));
     k = errors_logged;
     refused = 0;
     for (len = 0; len < size; len++) {
@@ -314,6 +269,5 @@ int main(int argc, char **argv) {
     free(bytes);
     free(bad);
     library_close(lib);
-    printf("host_errors: %d checks, %d failed\n", checks, failures);
-    return failures == 0 ? 0 : 1;
+    return summary("host_errors");
 }

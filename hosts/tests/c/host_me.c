@@ -1,6 +1,6 @@
 /* A plain C11 FMI 2.0 Model Exchange host for railride (tests/host_c_me.rs runs it under
  * valgrind). It includes the official FMI 2.0 headers and the generated railride.h,
- * loads the library with dlopen and integrates the coach on its internal harmonic rail
+ * loads the library (common.h) and integrates the coach on its internal harmonic rail
  * with its own fixed-step RK4 loop: fmi2SetTime, fmi2SetContinuousStates,
  * fmi2GetDerivatives four times a step, fmi2CompletedIntegratorStep after it, and the
  * event iteration at the time events (the 5 s comfort block ends) or when the FMU asks.
@@ -15,9 +15,7 @@
  *                VR_FIRST_COMFORT N_COMFORT
  */
 #define _POSIX_C_SOURCE 200809L
-#include <dlfcn.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,38 +23,7 @@
 #include "fmi2Functions.h"
 #include "railride.h"
 
-#define SAME_TYPE(name) (void)sizeof((name##TYPE *)0 == &name)
-
-static int failures = 0;
-static int checks = 0;
-static int errors_logged = 0;
-
-#define CHECK(cond, ...)                                                                   \
-    do {                                                                                   \
-        checks++;                                                                          \
-        if (!(cond)) {                                                                     \
-            failures++;                                                                    \
-            fprintf(stderr, "FAILED %s:%d: ", __FILE__, __LINE__);                         \
-            fprintf(stderr, __VA_ARGS__);                                                  \
-            fprintf(stderr, "\n");                                                         \
-        }                                                                                  \
-    } while (0)
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
-                   fmi2String category, fmi2String message, ...) {
-    char text[2048];
-    va_list args;
-    (void)env;
-    va_start(args, message);
-    vsnprintf(text, sizeof text, message, args);
-    va_end(args);
-    if (status >= fmi2Error) {
-        errors_logged++;
-    }
-    if (getenv("RAILRIDE_HOST_VERBOSE")) {
-        fprintf(stderr, "[%s] %s (%d): %s\n", name ? name : "?", category, (int)status, text);
-    }
-}
+#include "common.h"
 
 typedef struct {
     fmi2InstantiateTYPE *Instantiate;
@@ -86,25 +53,11 @@ typedef struct {
     fmi2GetNominalsOfContinuousStatesTYPE *GetNominalsOfContinuousStates;
 } Api;
 
-static void *load(void *lib, const char *name) {
-    void *sym = dlsym(lib, name);
-    CHECK(sym != NULL, "symbol %s is missing", name);
-    return sym;
-}
-
-#define LOAD(field)                                                                        \
-    do {                                                                                   \
-        void *sym = load(lib, "fmi2" #field);                                             \
-        memcpy(&api.field, &sym, sizeof api.field);                                        \
-    } while (0)
-
 /* The number of continuous states (numberOfContinuousStates). */
 #define NX 42
 /* 2^-10 s: every step and every 5 s block end is exact in binary. */
 #define H (1.0 / 1024.0)
 #define N_MAX 64
-
-static const fmi2CallbackFunctions callbacks = {logger, NULL, NULL, NULL, NULL};
 
 typedef struct {
     fmi2Component c;
@@ -201,7 +154,7 @@ static fmi2Component start(const Api *api, const char *name, const char *guid,
 
 int main(int argc, char **argv) {
     Api api;
-    void *lib;
+    library_t lib;
     const char *guid;
     fmi2ValueReference vr[3], out_vr[N_MAX], comfort_vr[N_MAX];
     size_t n_out, n_comfort, i, size = 0;
@@ -241,36 +194,35 @@ int main(int argc, char **argv) {
     for (i = 0; i < n_comfort; i++) {
         comfort_vr[i] = (fmi2ValueReference)atoi(argv[8]) + (fmi2ValueReference)i;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    lib = library_open(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
-    LOAD(Instantiate);
-    LOAD(FreeInstance);
-    LOAD(SetupExperiment);
-    LOAD(EnterInitializationMode);
-    LOAD(ExitInitializationMode);
-    LOAD(Terminate);
-    LOAD(GetReal);
-    LOAD(SetReal);
-    LOAD(SetInteger);
-    LOAD(GetFMUstate);
-    LOAD(SetFMUstate);
-    LOAD(FreeFMUstate);
-    LOAD(SerializedFMUstateSize);
-    LOAD(SerializeFMUstate);
-    LOAD(DeSerializeFMUstate);
-    LOAD(EnterEventMode);
-    LOAD(NewDiscreteStates);
-    LOAD(EnterContinuousTimeMode);
-    LOAD(CompletedIntegratorStep);
-    LOAD(SetTime);
-    LOAD(SetContinuousStates);
-    LOAD(GetDerivatives);
-    LOAD(GetEventIndicators);
-    LOAD(GetContinuousStates);
-    LOAD(GetNominalsOfContinuousStates);
+    LOAD_FMI2(lib, api, Instantiate);
+    LOAD_FMI2(lib, api, FreeInstance);
+    LOAD_FMI2(lib, api, SetupExperiment);
+    LOAD_FMI2(lib, api, EnterInitializationMode);
+    LOAD_FMI2(lib, api, ExitInitializationMode);
+    LOAD_FMI2(lib, api, Terminate);
+    LOAD_FMI2(lib, api, GetReal);
+    LOAD_FMI2(lib, api, SetReal);
+    LOAD_FMI2(lib, api, SetInteger);
+    LOAD_FMI2(lib, api, GetFMUstate);
+    LOAD_FMI2(lib, api, SetFMUstate);
+    LOAD_FMI2(lib, api, FreeFMUstate);
+    LOAD_FMI2(lib, api, SerializedFMUstateSize);
+    LOAD_FMI2(lib, api, SerializeFMUstate);
+    LOAD_FMI2(lib, api, DeSerializeFMUstate);
+    LOAD_FMI2(lib, api, EnterEventMode);
+    LOAD_FMI2(lib, api, NewDiscreteStates);
+    LOAD_FMI2(lib, api, EnterContinuousTimeMode);
+    LOAD_FMI2(lib, api, CompletedIntegratorStep);
+    LOAD_FMI2(lib, api, SetTime);
+    LOAD_FMI2(lib, api, SetContinuousStates);
+    LOAD_FMI2(lib, api, GetDerivatives);
+    LOAD_FMI2(lib, api, GetEventIndicators);
+    LOAD_FMI2(lib, api, GetContinuousStates);
+    LOAD_FMI2(lib, api, GetNominalsOfContinuousStates);
     if (failures) {
         return 1;
     }
@@ -333,15 +285,9 @@ int main(int argc, char **argv) {
     CHECK(fabs(ya[3]) > 1e-4, "the rail moves the coach (aw_C = %g)", ya[3]);
 
     printf("result");
-    for (i = 0; i < NX; i++) {
-        printf(" %.17g", a.x[i]);
-    }
-    for (i = 0; i < n_out; i++) {
-        printf(" %.17g", ya[i]);
-    }
-    for (i = 0; i < n_comfort; i++) {
-        printf(" %.17g", ca[i]);
-    }
+    print_doubles(a.x, NX);
+    print_doubles(ya, n_out);
+    print_doubles(ca, n_comfort);
     printf("\n");
 
     CHECK(api.FreeFMUstate(a.c, &saved) == fmi2OK && saved == NULL, "free state");
@@ -351,7 +297,6 @@ int main(int argc, char **argv) {
     api.FreeInstance(a.c);
     api.FreeInstance(b.c);
     free(bytes);
-    dlclose(lib);
-    printf("host_me: %d checks, %d failed\n", checks, failures);
-    return failures == 0 ? 0 : 1;
+    library_close(lib);
+    return summary("host_me");
 }
