@@ -6,9 +6,9 @@
  * loads the library (common.h), runs two instances, saves, serializes and restores
  * states, exercises error paths and the refusals of what railride does not offer, and
  * checks results: linearity between the instances, bit-identical replays after a
- * restore, and that Scheduled Execution instantiates to NULL and Model Exchange does not.
- * It prints the outputs' and the serialized state's bits, which must be the same on every
- * platform.
+ * restore, that Scheduled Execution instantiates to NULL and Model Exchange does not
+ * (host3_me.c runs it). It prints the outputs' and the serialized state's bits, which
+ * must be the same on every platform.
  *
  * usage: host3 LIBRARY TOKEN VR_ETA_1 VR_FIRST_OUTPUT N_OUTPUTS VR_ZETA VR_SOURCE
  */
