@@ -407,8 +407,9 @@ fmi3Status fmi3SerializeFMUState(fmi3Instance instance,
 
 /**
  * Reads a serialized state into `*fmu_state` after checking all of it; corrupt,
- * truncated or foreign data (an FMI 2.0 state among them) are rejected and nothing is
- * created or changed.
+ * truncated or foreign data (an FMI 2.0 state among them) and a state of the other
+ * interface (which fmi3SetFMUState would refuse, as FMI 2.0's deserializing does) are
+ * rejected and nothing is created or changed.
  *
  * # Safety
  * `instance` must be NULL or a live instance; `serialized_state` NULL or `size`

@@ -305,27 +305,47 @@ fn saved_and_serialized_states_continue_bit_for_bit_within_their_interface() {
         assert_eq!(first[k].to_bits(), restored[k].to_bits(), "step {k}");
     }
     assert!(first.iter().any(|y| *y > 0.0));
-    // a Co-Simulation state is refused by a Model Exchange instance, and back
+    // a Co-Simulation state is refused by a Model Exchange instance, and back: as a
+    // handle (fmi3SetFMUState) and as bytes (fmi3DeserializeFMUState, which creates no
+    // state, as FMI 2.0's fmi2DeSerializeFMUstate refuses them)
     for (cs_saves, saved, this) in [
         (true, "CoSimulation", "ModelExchange"),
         (false, "ModelExchange", "CoSimulation"),
     ] {
-        let cs = Instance3::in_state(&api, State::StepMode);
-        let me = Instance3::in_state_me(&api, State::EventMode);
-        let (from, into) = if cs_saves { (&cs, &me) } else { (&me, &cs) };
-        let mut s: I = std::ptr::null_mut();
-        // SAFETY: as above.
-        unsafe {
-            assert_eq!((api.get_state)(from.c, &mut s), OK);
-            assert_eq!((api.set_state)(into.c, s), ERROR);
-            assert_eq!((api.free_state)(from.c, &mut s), OK);
-        }
         let want = format!("saved by a {saved} instance, this is a {this} instance");
-        assert!(
-            into.messages().iter().any(|m| m.contains(&want)),
-            "{:?}",
-            into.messages()
-        );
+        for (f, as_bytes) in [
+            ("fmi3SetFMUState", false),
+            ("fmi3DeserializeFMUState", true),
+        ] {
+            let cs = Instance3::in_state(&api, State::StepMode);
+            let me = Instance3::in_state_me(&api, State::EventMode);
+            let (from, into) = if cs_saves { (&cs, &me) } else { (&me, &cs) };
+            let (mut s, mut none): (I, I) = (std::ptr::null_mut(), std::ptr::null_mut());
+            // SAFETY: as above.
+            unsafe {
+                assert_eq!((api.get_state)(from.c, &mut s), OK);
+                if as_bytes {
+                    let mut size = 0;
+                    assert_eq!((api.state_size)(from.c, s, &mut size), OK);
+                    let mut bytes = vec![0u8; size];
+                    assert_eq!((api.serialize)(from.c, s, bytes.as_mut_ptr(), size), OK);
+                    assert_eq!(
+                        (api.deserialize)(into.c, bytes.as_ptr(), size, &mut none),
+                        ERROR
+                    );
+                    assert!(none.is_null(), "{f} created a state");
+                } else {
+                    assert_eq!((api.set_state)(into.c, s), ERROR);
+                }
+                assert_eq!((api.free_state)(from.c, &mut s), OK);
+            }
+            let refusal = format!("{f}: serialized FMU state rejected: it was {want}");
+            assert!(
+                into.messages().iter().any(|m| m == &refusal),
+                "{f}: {:?}",
+                into.messages()
+            );
+        }
     }
 }
 
@@ -333,7 +353,7 @@ fn saved_and_serialized_states_continue_bit_for_bit_within_their_interface() {
 fn bad_vectors_are_refused_with_a_log_line_and_change_nothing() {
     let api = library3();
     type Call = fn(&Api3, I, &mut [f64]) -> std::ffi::c_int;
-    let cases: [(&str, Call, &str); 9] = [
+    let cases: [(&str, Call, &str); 10] = [
         (
             "nx",
             |a, c, x| unsafe { (a.set_continuous_states)(c, x.as_ptr(), NX - 1) },
@@ -357,7 +377,7 @@ fn bad_vectors_are_refused_with_a_log_line_and_change_nothing() {
         (
             "ni",
             |a, c, x| unsafe { (a.get_event_indicators)(c, x.as_mut_ptr(), 1) },
-            "ni = 1",
+            "nEventIndicators = 1",
         ),
         (
             "null",
@@ -382,6 +402,17 @@ fn bad_vectors_are_refused_with_a_log_line_and_change_nothing() {
                 unsafe { (a.set_continuous_states)(c, y.as_ptr(), NX) }
             },
             "NaN",
+        ),
+        (
+            // the adjoint's seeds (one per unknown) are checked as the directional
+            // derivative's are
+            "seed",
+            |a, c, _| {
+                let (der, z) = (vr_named("der(states.z_c)"), vr_named("states.z_c"));
+                let mut y = 0.0;
+                unsafe { (a.adjoint)(c, &der, 1, &z, 1, &f64::NAN, 1, &mut y, 1) }
+            },
+            "fmi3GetAdjointDerivative: seed of der(states.z_c) = NaN is not allowed",
         ),
     ];
     for (what, call, needle) in cases {

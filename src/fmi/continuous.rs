@@ -26,14 +26,14 @@ pub(crate) fn check_nx(nx: usize, what: &str) -> Result<(), FmiError> {
     }
 }
 
-/// The length of the event-indicator vector the host passed: only 0.
-pub(crate) fn check_ni(ni: usize) -> Result<(), FmiError> {
+/// The length of the event-indicator vector the host passed (`ni`, or `what`): only 0.
+pub(crate) fn check_ni(ni: usize, what: &str) -> Result<(), FmiError> {
     if ni == N_EVENT_INDICATORS {
         Ok(())
     } else {
         Err(FmiError(format!(
-            "ni = {ni} is not allowed: this FMU has {N_EVENT_INDICATORS} event indicators \
-             (its events are time events)"
+            "{what} = {ni} is not allowed: this FMU has {N_EVENT_INDICATORS} event \
+             indicators (its events are time events)"
         )))
     }
 }
@@ -78,7 +78,12 @@ mod tests {
             e.0.contains("nx = 43") && e.0.contains("42 continuous states"),
             "{e:?}"
         );
-        assert!(check_ni(0).is_ok() && check_ni(1).is_err());
+        assert!(check_ni(0, "ni").is_ok());
+        let e = check_ni(1, "nEventIndicators").unwrap_err();
+        assert!(
+            e.0.starts_with("nEventIndicators = 1 is not allowed: this FMU has 0 event"),
+            "{e:?}"
+        );
         let t = table();
         let mut kinds = [0usize; 4];
         for v in &t {

@@ -670,6 +670,22 @@ impl Model {
                     knowns.len()
                 )));
             }
+            // every unknown and known of its kind, then every seed finite, as the
+            // directional derivative checks them (its own seed below is 1)
+            for vr in unknowns {
+                unknown_of(self.variable(names, *vr)?)?;
+            }
+            for vr in knowns {
+                known_of(self.variable(names, *vr)?)?;
+            }
+            for (vr, v) in unknowns.iter().zip(seeds) {
+                if !v.is_finite() {
+                    return Err(FmiError(format!(
+                        "seed of {} = {v} is not allowed: it must be finite",
+                        self.variable(names, *vr)?.name
+                    )));
+                }
+            }
             let mut column = vec![0.0; unknowns.len()];
             let mut sums = vec![0.0; knowns.len()];
             for (known, sum) in knowns.iter().zip(sums.iter_mut()) {

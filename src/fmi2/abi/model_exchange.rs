@@ -164,7 +164,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     // SAFETY: forwarded contract.
     unsafe {
         with_component(c, Function::GetEventIndicators, |_| {
-            check_ni(ni)?;
+            check_ni(ni, "ni")?;
             Ok(OK)
         })
     }

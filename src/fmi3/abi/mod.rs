@@ -17,7 +17,7 @@ use crate::c_abi::{
 };
 use crate::fmi::FmiError;
 use crate::fmi::variables::LOG_CATEGORIES;
-use crate::fmi3::frame::decode_state;
+use crate::fmi3::frame::{decode_state, same_interface};
 use crate::fmi3::machine::{Function, Interface, State};
 use crate::fmi3::model::Model;
 

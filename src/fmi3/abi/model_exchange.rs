@@ -185,7 +185,7 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     // SAFETY: forwarded contract.
     unsafe {
         with_instance(instance, Function::GetEventIndicators, |_| {
-            check_ni(n_event_indicators)?;
+            check_ni(n_event_indicators, "nEventIndicators")?;
             Ok(OK)
         })
     }

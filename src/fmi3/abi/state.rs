@@ -112,8 +112,9 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
 }
 
 /// Reads a serialized state into `*fmu_state` after checking all of it; corrupt,
-/// truncated or foreign data (an FMI 2.0 state among them) are rejected and nothing is
-/// created or changed.
+/// truncated or foreign data (an FMI 2.0 state among them) and a state of the other
+/// interface (which fmi3SetFMUState would refuse, as FMI 2.0's deserializing does) are
+/// rejected and nothing is created or changed.
 ///
 /// # Safety
 /// `instance` must be NULL or a live instance; `serialized_state` NULL or `size`
@@ -127,9 +128,10 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance(instance, Function::DeserializeFMUState, |_| {
+        with_instance(instance, Function::DeserializeFMUState, |inst| {
             let bytes = slice(serialized_state, size, "serializedState")?.to_vec();
-            decode_state(&bytes)?;
+            let (_, _, interface) = decode_state(&bytes)?;
+            same_interface(interface, inst.interface)?;
             store_state(
                 out(fmu_state, "FMUState")?,
                 STATE_MAGIC,
