@@ -8,13 +8,14 @@
 //! track source (the inputs `axles`, the internal `harmonic` and `random` rails, the
 //! latter generated forward on demand), best of 5 runs of 1,000,000 pairs each (target:
 //! at most 200 ns per pair, issue 10), and the library's `Coach` doing the same without
-//! the C ABI.
+//! the C ABI; then the same pair of FMI 3.0 (`fmi3SetContinuousStates` +
+//! `fmi3GetContinuousStateDerivatives`) from the same library.
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::time::Instant;
 
 use railride::coach::{Coach, IntegerParameter, N_CONTINUOUS_STATES as NX};
-use railride::fmi::variables::{Binding, guid, table};
+use railride::fmi::variables::{Binding, guid, instantiation_token, table, table_with_time};
 
 type Component = *mut c_void;
 type Logger =
@@ -105,6 +106,109 @@ fn load() -> Api {
             get_states: *lib.get(b"fmi2GetContinuousStates").unwrap(),
             derivatives: *lib.get(b"fmi2GetDerivatives").unwrap(),
             _lib: lib,
+        }
+    }
+}
+
+/// The FMI 3.0 Model Exchange functions the bench calls, from the same library.
+struct Api3 {
+    _lib: libloading::Library,
+    instantiate: unsafe extern "C" fn(
+        *const c_char,
+        *const c_char,
+        *const c_char,
+        bool,
+        bool,
+        *mut c_void,
+        *const c_void,
+    ) -> Component,
+    free: unsafe extern "C" fn(Component),
+    set_int64: unsafe extern "C" fn(Component, *const c_uint, usize, *const i64, usize) -> c_int,
+    enter: unsafe extern "C" fn(Component, bool, f64, f64, bool, f64) -> c_int,
+    exit: unsafe extern "C" fn(Component) -> c_int,
+    update_discrete_states: unsafe extern "C" fn(
+        Component,
+        *mut bool,
+        *mut bool,
+        *mut bool,
+        *mut bool,
+        *mut bool,
+        *mut f64,
+    ) -> c_int,
+    enter_continuous: unsafe extern "C" fn(Component) -> c_int,
+    set_states: unsafe extern "C" fn(Component, *const f64, usize) -> c_int,
+    get_states: unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
+    derivatives: unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
+}
+
+/// The FMI 3.0 functions of the library `load` built.
+fn load3() -> Api3 {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/librailride.so");
+    // SAFETY: railride's own release build; the symbol types are the FMI 3.0 signatures
+    // it exports (fmi3Boolean is C's bool).
+    unsafe {
+        let lib =
+            libloading::Library::new(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        Api3 {
+            instantiate: *lib.get(b"fmi3InstantiateModelExchange").unwrap(),
+            free: *lib.get(b"fmi3FreeInstance").unwrap(),
+            set_int64: *lib.get(b"fmi3SetInt64").unwrap(),
+            enter: *lib.get(b"fmi3EnterInitializationMode").unwrap(),
+            exit: *lib.get(b"fmi3ExitInitializationMode").unwrap(),
+            update_discrete_states: *lib.get(b"fmi3UpdateDiscreteStates").unwrap(),
+            enter_continuous: *lib.get(b"fmi3EnterContinuousTimeMode").unwrap(),
+            set_states: *lib.get(b"fmi3SetContinuousStates").unwrap(),
+            get_states: *lib.get(b"fmi3GetContinuousStates").unwrap(),
+            derivatives: *lib.get(b"fmi3GetContinuousStateDerivatives").unwrap(),
+            _lib: lib,
+        }
+    }
+}
+
+/// The FMI 3.0 pair, fmi3SetContinuousStates + fmi3GetContinuousStateDerivatives, on
+/// each source (no logger: FMI 3.0 allows a NULL one).
+fn fmi3_pairs(sources: &[(i64, &str)]) {
+    let api = load3();
+    let token = std::ffi::CString::new(instantiation_token()).unwrap();
+    let vr_source = table_with_time()
+        .iter()
+        .find(|v| v.binding == Binding::Integer(IntegerParameter::TrackSource))
+        .unwrap()
+        .vr;
+    for &(source, name) in sources {
+        // SAFETY: the FMI 3.0 calling sequence with valid pointers and lengths throughout.
+        unsafe {
+            let c = (api.instantiate)(
+                c"bench".as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                std::ptr::null_mut(),
+                std::ptr::null(),
+            );
+            assert!(!c.is_null());
+            assert_eq!((api.set_int64)(c, &vr_source, 1, &source, 1), 0);
+            assert_eq!((api.enter)(c, false, 0.0, 0.0, false, 0.0), 0);
+            assert_eq!((api.exit)(c), 0);
+            let mut flags = [false; 5];
+            let mut next = 0.0;
+            let [a, b, d, e, f] = &mut flags;
+            assert_eq!((api.update_discrete_states)(c, a, b, d, e, f, &mut next), 0);
+            assert_eq!((api.enter_continuous)(c), 0);
+            let mut x0 = [0.0; NX];
+            assert_eq!((api.get_states)(c, x0.as_mut_ptr(), NX), 0);
+            let best = best_of_5(&x0, |x, dx| {
+                (api.set_states)(c, x.as_ptr(), NX);
+                (api.derivatives)(c, dx.as_mut_ptr(), NX);
+            });
+            println!(
+                "fmi3SetContinuousStates + fmi3GetContinuousStateDerivatives (42 states), \
+                 {name}: {:.0} ns per pair (best of 5 x {PAIRS})",
+                best / PAIRS as f64 * 1e9
+            );
+            (api.free)(c);
         }
     }
 }
@@ -201,4 +305,5 @@ fn main() {
             (api.free)(c);
         }
     }
+    fmi3_pairs(&sources.map(|(s, n)| (i64::from(s), n)));
 }
