@@ -154,8 +154,8 @@ fn fmi_crate_directional_derivatives_equal_finite_differences() {
 
 /// The `fmi` crate's FMI 3.0 importer on railride-fmi3.fmu: its own schema code parses
 /// the FMI 3.0 model description, its own bindings instantiate the Co-Simulation
-/// interface; a ride gives the library simulator's results, the variable dependencies
-/// are the model description's, and Model Exchange is refused.
+/// interface; a ride gives the library simulator's results and the variable
+/// dependencies are the model description's.
 #[test]
 fn fmi_crate_runs_the_fmi3_fmu_like_the_library() {
     use fmi::fmi3::import::Fmi3Import;
@@ -253,6 +253,135 @@ fn fmi_crate_runs_the_fmi3_fmu_like_the_library() {
     assert!(worst < 1e-12, "fmi crate (FMI 3.0) vs library: {worst}");
     assert!(y[Output::CarbodyAcceleration(railride::Point::C).index()].abs() > 1e-4);
     inst.terminate().unwrap();
+    drop(inst);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The `fmi` crate as an FMI 3.0 Model Exchange host on railride-fmi3.fmu: its own
+/// bindings instantiate Model Exchange, run the event iteration and the same RK4 loop as
+/// the FMI 2.0 test above (axle inputs of two frequencies, 1 ms steps, 4 s), and must
+/// give the library's continuous `Coach` driven by that loop bit for bit. The nominals
+/// it reads from fmi3GetNominalsOfContinuousStates are the ones its own parser found in
+/// the description's declared Float64Types.
+#[test]
+fn fmi_crate_as_an_fmi3_model_exchange_host_matches_the_library_coach() {
+    use fmi::EventFlags;
+    use fmi::fmi3::import::Fmi3Import;
+    use fmi::fmi3::{Common as Common3, Fmi3Model, GetSet, ModelExchange as Me3};
+    use railride::coach::{Coach, Input, N_CONTINUOUS_STATES as NX, Setting};
+    use railride::model::parts::Axle;
+
+    let dir = scratch("fmi-crate-3-me");
+    let fmu = without_float_units(&fmu3_path(), &dir);
+    let import: Fmi3Import =
+        fmi::import::from_path(&fmu).expect("the fmi crate imports railride-fmi3.fmu");
+    let md = import.model_description();
+    assert!(md.model_exchange.is_some());
+    let type_nominals: Vec<f64> = md
+        .type_definitions
+        .iter()
+        .flat_map(|t| &t.type_definitions)
+        .filter_map(|t| match t {
+            fmi::schema::fmi3::TypeDefinition::Float64(f) => f.nominal,
+            _ => None,
+        })
+        .collect();
+    let table = railride::fmi::variables::table_with_time();
+    let vr_of = |name: &str| table.iter().find(|v| v.name == name).unwrap().vr;
+    let eta: Vec<u32> = (1..=4).map(|j| vr_of(&format!("track.eta_{j}"))).collect();
+    let leads = axle_leads_s(&vehicle(), SPEED_M_PER_S);
+    let (h, n) = (1e-3, 4000);
+
+    let mut inst = import
+        .instantiate_me("fmi-crate-3-me", false, true)
+        .unwrap();
+    inst.enter_initialization_mode(None, 0.0, None).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let mut flags = EventFlags {
+        discrete_states_need_update: true,
+        ..EventFlags::default()
+    };
+    while flags.discrete_states_need_update {
+        inst.update_discrete_states(&mut flags).unwrap();
+    }
+    assert!(!flags.terminate_simulation);
+    assert_eq!(flags.next_event_time, Some(5.0));
+    inst.enter_continuous_time_mode().unwrap();
+    let mut nominals = vec![0.0; NX];
+    inst.get_nominals_of_continuous_states(&mut nominals)
+        .unwrap();
+    for v in &nominals {
+        assert!(*v > 0.0 && v.is_finite());
+        assert!(type_nominals.contains(v), "nominal {v} in no Float64Type");
+    }
+    for v in &type_nominals {
+        assert!(nominals.contains(v), "type nominal {v} of no state");
+    }
+    let mut x_fmu = vec![0.0; NX];
+    inst.get_continuous_states(&mut x_fmu).unwrap();
+
+    let mut coach = Coach::new_continuous();
+    coach.start().unwrap();
+    coach.event_update().unwrap();
+    let mut x_lib = vec![0.0; NX];
+    coach.continuous_states(&mut x_lib).unwrap();
+    assert_eq!(x_fmu, x_lib, "the same static equilibrium");
+
+    {
+        let inst = std::cell::RefCell::new(&mut inst);
+        let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
+            let mut i = inst.borrow_mut();
+            i.set_time(t).unwrap();
+            i.set_float64(&eta, e).unwrap();
+            i.set_continuous_states(x).unwrap();
+            i.get_continuous_state_derivatives(dx).unwrap();
+        };
+        let mut commit = |t: f64, x: &[f64]| {
+            let mut i = inst.borrow_mut();
+            i.set_time(t).unwrap();
+            i.set_float64(&eta, &axle_heights(t, &leads)).unwrap();
+            i.set_continuous_states(x).unwrap();
+            let (mut enter, mut terminate) = (false, false);
+            i.completed_integrator_step(true, &mut enter, &mut terminate)
+                .unwrap();
+            assert!(!enter && !terminate, "no event before 5 s");
+        };
+        rk4(&mut x_fmu, h, n, &leads, &mut rhs, &mut commit);
+    }
+    {
+        let coach = std::cell::RefCell::new(&mut coach);
+        let set = |c: &mut Coach, t: f64, e: &[f64; 4], x: &[f64]| {
+            c.set_time(t).unwrap();
+            c.set_reals(
+                Axle::ALL
+                    .iter()
+                    .zip(e)
+                    .map(|(a, v)| (Setting::Input(Input::AxleHeight(*a)), *v)),
+            )
+            .unwrap();
+            c.set_continuous_states(x).unwrap();
+        };
+        let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
+            let mut c = coach.borrow_mut();
+            set(&mut c, t, e, x);
+            c.derivatives(dx).unwrap();
+        };
+        let mut commit = |t: f64, x: &[f64]| {
+            let mut c = coach.borrow_mut();
+            set(&mut c, t, &axle_heights(t, &leads), x);
+            assert!(!c.completed_integrator_step().unwrap());
+        };
+        rk4(&mut x_lib, h, n, &leads, &mut rhs, &mut commit);
+    }
+    let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(
+        bits(&x_fmu),
+        bits(&x_lib),
+        "fmi crate FMI 3.0 host vs library coach"
+    );
+    let mut aw = [0.0];
+    inst.get_float64(&[vr_of("comfort.aw_C")], &mut aw).unwrap();
+    assert!(aw[0].abs() > 1e-4, "the inputs move the coach: {}", aw[0]);
     drop(inst);
     let _ = std::fs::remove_dir_all(&dir);
 }
