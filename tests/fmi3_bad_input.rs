@@ -638,7 +638,15 @@ fn reference_cases(out: &mut Vec<Case>) {
             call,
         ));
     }
-    for at in [At::MeInit, At::MeEvent, At::MeContinuous, At::MeTerminated] {
+    // the reads, in the states of both interfaces
+    for at in [
+        At::Init,
+        At::Stepping,
+        At::MeInit,
+        At::MeEvent,
+        At::MeContinuous,
+        At::MeTerminated,
+    ] {
         out.push(case(
             "read unknown",
             at,
@@ -665,30 +673,6 @@ fn reference_cases(out: &mut Vec<Case>) {
         ));
     }
     for at in [At::Init, At::Stepping] {
-        out.push(case(
-            "read unknown",
-            at,
-            "unknown value reference",
-            Box::new(move |a, c| {
-                let mut y = 0.0;
-                unsafe { (a.get_float64)(c, &n, 1, &mut y, 1) }
-            }),
-        ));
-        out.push(case(
-            "read seed as Int64",
-            at,
-            "is an Int32 variable: read it with fmi3GetInt32",
-            Box::new(move |a, c| {
-                let mut y = 0i64;
-                unsafe { (a.get_int64)(c, &seed, 1, &mut y, 1) }
-            }),
-        ));
-        out.push(case(
-            "NULL read",
-            at,
-            "values is NULL",
-            Box::new(move |a, c| unsafe { (a.get_float64)(c, &acc, 1, std::ptr::null_mut(), 1) }),
-        ));
         out.push(case(
             "directional of a parameter",
             at,
