@@ -268,8 +268,7 @@ fn fmi_crate_as_an_fmi3_model_exchange_host_matches_the_library_coach() {
     use fmi::EventFlags;
     use fmi::fmi3::import::Fmi3Import;
     use fmi::fmi3::{Common as Common3, Fmi3Model, GetSet, ModelExchange as Me3};
-    use railride::coach::{Coach, Input, N_CONTINUOUS_STATES as NX, Setting};
-    use railride::model::parts::Axle;
+    use railride::coach::{Coach, N_CONTINUOUS_STATES as NX};
 
     let dir = scratch("fmi-crate-3-me");
     let fmu = without_float_units(&fmu3_path(), &dir);
@@ -348,31 +347,7 @@ fn fmi_crate_as_an_fmi3_model_exchange_host_matches_the_library_coach() {
         };
         rk4(&mut x_fmu, h, n, &leads, &mut rhs, &mut commit);
     }
-    {
-        let coach = std::cell::RefCell::new(&mut coach);
-        let set = |c: &mut Coach, t: f64, e: &[f64; 4], x: &[f64]| {
-            c.set_time(t).unwrap();
-            c.set_reals(
-                Axle::ALL
-                    .iter()
-                    .zip(e)
-                    .map(|(a, v)| (Setting::Input(Input::AxleHeight(*a)), *v)),
-            )
-            .unwrap();
-            c.set_continuous_states(x).unwrap();
-        };
-        let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
-            let mut c = coach.borrow_mut();
-            set(&mut c, t, e, x);
-            c.derivatives(dx).unwrap();
-        };
-        let mut commit = |t: f64, x: &[f64]| {
-            let mut c = coach.borrow_mut();
-            set(&mut c, t, &axle_heights(t, &leads), x);
-            assert!(!c.completed_integrator_step().unwrap());
-        };
-        rk4(&mut x_lib, h, n, &leads, &mut rhs, &mut commit);
-    }
+    library_rk4(&mut coach, &mut x_lib, h, n, &leads);
     let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
     assert_eq!(
         bits(&x_fmu),
@@ -446,6 +421,43 @@ fn axle_heights(t: f64, leads: &[f64; 4]) -> [f64; 4] {
     })
 }
 
+/// The library's continuous `Coach` (started, after its first event) driven by [`rk4`]
+/// from `x` with the axle heights of `leads`: the reference both fmi-crate Model
+/// Exchange hosts must reproduce bit for bit.
+fn library_rk4(
+    coach: &mut railride::coach::Coach,
+    x: &mut [f64],
+    h: f64,
+    n: usize,
+    leads: &[f64; 4],
+) {
+    use railride::coach::{Coach, Input, Setting};
+    use railride::model::parts::Axle;
+    let coach = std::cell::RefCell::new(coach);
+    let set = |c: &mut Coach, t: f64, e: &[f64; 4], x: &[f64]| {
+        c.set_time(t).unwrap();
+        c.set_reals(
+            Axle::ALL
+                .iter()
+                .zip(e)
+                .map(|(a, v)| (Setting::Input(Input::AxleHeight(*a)), *v)),
+        )
+        .unwrap();
+        c.set_continuous_states(x).unwrap();
+    };
+    let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
+        let mut c = coach.borrow_mut();
+        set(&mut c, t, e, x);
+        c.derivatives(dx).unwrap();
+    };
+    let mut commit = |t: f64, x: &[f64]| {
+        let mut c = coach.borrow_mut();
+        set(&mut c, t, &axle_heights(t, leads), x);
+        assert!(!c.completed_integrator_step().unwrap());
+    };
+    rk4(x, h, n, leads, &mut rhs, &mut commit);
+}
+
 /// Classical RK4 with step `h` for `n` steps from `x`, through `rhs`; `commit` after
 /// each step (time, states).
 fn rk4(
@@ -499,8 +511,7 @@ fn rk4(
 fn fmi_crate_as_a_model_exchange_host_matches_the_library_coach() {
     use fmi::EventFlags;
     use fmi::fmi2::instance::ModelExchange;
-    use railride::coach::{Coach, Input, N_CONTINUOUS_STATES as NX, Setting};
-    use railride::model::parts::Axle;
+    use railride::coach::{Coach, N_CONTINUOUS_STATES as NX};
 
     let import = import();
     assert!(import.model_description().model_exchange.is_some());
@@ -560,31 +571,7 @@ fn fmi_crate_as_a_model_exchange_host_matches_the_library_coach() {
         };
         rk4(&mut x_fmu, h, n, &leads, &mut rhs, &mut commit);
     }
-    {
-        let coach = std::cell::RefCell::new(&mut coach);
-        let set = |c: &mut Coach, t: f64, e: &[f64; 4], x: &[f64]| {
-            c.set_time(t).unwrap();
-            c.set_reals(
-                Axle::ALL
-                    .iter()
-                    .zip(e)
-                    .map(|(a, v)| (Setting::Input(Input::AxleHeight(*a)), *v)),
-            )
-            .unwrap();
-            c.set_continuous_states(x).unwrap();
-        };
-        let mut rhs = |t: f64, e: &[f64; 4], x: &[f64], dx: &mut [f64]| {
-            let mut c = coach.borrow_mut();
-            set(&mut c, t, e, x);
-            c.derivatives(dx).unwrap();
-        };
-        let mut commit = |t: f64, x: &[f64]| {
-            let mut c = coach.borrow_mut();
-            set(&mut c, t, &axle_heights(t, &leads), x);
-            assert!(!c.completed_integrator_step().unwrap());
-        };
-        rk4(&mut x_lib, h, n, &leads, &mut rhs, &mut commit);
-    }
+    library_rk4(&mut coach, &mut x_lib, h, n, &leads);
     let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
     assert_eq!(
         bits(&x_fmu),
