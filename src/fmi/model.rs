@@ -409,13 +409,7 @@ impl Model {
         };
         let mut dx = [0.0; N_CONTINUOUS_STATES];
         if plan.any_derivative {
-            if self.coach.is_continuous() {
-                self.coach.derivatives(&mut dx)?;
-            } else {
-                for slot in ContinuousState::all() {
-                    dx[slot.index()] = self.coach.state_derivative(slot)?;
-                }
-            }
+            self.coach.state_derivatives(&mut dx)?;
         }
         for (access, o) in plan.access.iter().zip(out.iter_mut()) {
             *o = match *access {

@@ -186,8 +186,8 @@ impl Continuous {
         self.derivatives_and_weighted_on(self.kernel, x, u, dx);
     }
 
-    /// dx = A x + B u and the three weighted accelerations (see [`Self::weighted`]) in
-    /// one pass, on the path the CPU has.
+    /// dx = A x + B u and the three weighted accelerations at C, B1, B2
+    /// (what the comfort integrals need) in one pass, on the path the CPU has.
     #[inline]
     pub fn derivatives_and_weighted(
         &self,
@@ -198,8 +198,7 @@ impl Continuous {
         self.derivatives_and_weighted_on(self.kernel, x, u, dx)
     }
 
-    /// dx = A x + B u and the three weighted accelerations (see [`Self::weighted`]) on
-    /// the path `kernel`: what a Model Exchange derivative evaluation needs, in one pass.
+    /// [`Self::derivatives_and_weighted`] on the path `kernel` (tests compare the paths).
     #[inline]
     pub fn derivatives_and_weighted_on(
         &self,
@@ -281,14 +280,6 @@ impl Continuous {
                 .sum::<f64>();
         }
         y.copy_from_slice(&all[..NY]);
-    }
-
-    /// The three weighted accelerations a_w at C, B1, B2 only (what the comfort
-    /// integrals need at every derivative evaluation).
-    #[inline]
-    pub fn weighted(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; FILTERS] {
-        let mut dx = [0.0; NX];
-        self.derivatives_and_weighted_on(self.kernel, x, u, &mut dx)
     }
 }
 
@@ -414,7 +405,7 @@ mod tests {
         }
         let mut y = [0.0; NY];
         c.outputs(&x, &u, &mut y);
-        let aw = c.weighted(&x, &u);
+        let aw = c.derivatives_and_weighted(&x, &u, &mut [0.0; NX]);
         for k in 0..NY {
             let scale = (0..NX)
                 .map(|j| (sys.c[(k, j)] * x[j]).abs())

@@ -310,26 +310,23 @@ impl Coach {
         Ok(())
     }
 
-    /// The derivative of one state now (a stepping coach too: A x + B u at its current
-    /// state and inputs).
-    pub fn state_derivative(&mut self, slot: ContinuousState) -> Result<f64, Error> {
+    /// The derivatives of every continuous state now, of a stepping coach too (A x + B u
+    /// at its current state and inputs, in one pass as for a continuous coach).
+    pub fn state_derivatives(&mut self, out: &mut [f64]) -> Result<(), Error> {
         if self.continuous.is_some() {
-            let mut all = [0.0; N_STATES];
-            self.derivatives(&mut all)?;
-            return Ok(all[slot.index()]);
+            return self.derivatives(out);
         }
+        Self::check_len("the derivative vector", out.len())?;
         self.refresh()?;
         let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
         let layout = self.sim.layout();
-        Ok(match slot {
-            ContinuousState::System(i) => {
-                let mut dx = [0.0; NX];
-                layout.derivatives(&x, &u, &mut dx);
-                dx[i]
-            }
-            ContinuousState::Distance => self.speed_m_per_s,
-            ContinuousState::BlockIntegral(p) => layout.weighted(&x, &u)[point_index(p)].powi(2),
-        })
+        let dx: &mut [f64; NX] = (&mut out[..NX]).try_into().expect("NX derivatives");
+        let aw = layout.derivatives_and_weighted(&x, &u, dx);
+        out[DISTANCE] = self.speed_m_per_s;
+        for (o, a) in out[INTEGRALS..].iter_mut().zip(aw) {
+            *o = a * a;
+        }
+        Ok(())
     }
 
     /// The next time event \[s\]: the end of the current 5 s block.

@@ -2,7 +2,7 @@
 //! finite differences, closed-form block integrals and the stepping coach's statistics.
 
 use super::*;
-use crate::coach::{ComfortOutput, Input, IntegerParameter, Observable, Parameter};
+use crate::coach::{ComfortOutput, Input, IntegerParameter, Observable, Parameter, Setting};
 use crate::model::parts::{Axle, Bogie};
 use crate::sim::{Output, Simulator};
 
@@ -413,4 +413,42 @@ fn nominals_are_the_sizes_of_the_states() {
             nominal[i]
         );
     }
+}
+
+/// A stepping coach's derivatives (what `der(...)` reads in Co-Simulation) are a
+/// continuous coach's at the same states and inputs, bit for bit: the same layout and
+/// the same pass; the distance's is the speed.
+#[test]
+fn a_stepping_coach_has_the_continuous_coachs_derivatives() {
+    let heights = [1e-3, -2e-3, 5e-4, 1.5e-3];
+    let axles = Axle::ALL
+        .iter()
+        .zip(heights)
+        .map(|(a, v)| (Setting::Input(Input::AxleHeight(*a)), v));
+    let mut cs = Coach::new();
+    cs.set_reals([(Parameter::Speed.into(), 250.0 / 3.6)])
+        .unwrap();
+    cs.setup_experiment(0.0, None).unwrap();
+    cs.start().unwrap();
+    cs.set_reals(axles.clone()).unwrap();
+    for k in 0..300 {
+        cs.step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let mut stepped = [0.0; N_STATES];
+    cs.state_derivatives(&mut stepped).unwrap();
+    assert!(stepped[..NX].iter().any(|d| *d != 0.0), "the coach moves");
+
+    let mut me = running(SOURCE_AXLES);
+    me.set_reals(axles).unwrap();
+    let mut x = states(&mut me);
+    for slot in ContinuousState::all() {
+        if let ContinuousState::System(_) = slot {
+            x[slot.index()] = cs.continuous_state(slot);
+        }
+    }
+    let continuous = derivatives_at(&mut me, 1.5, &x);
+    let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&stepped[..NX]), bits(&continuous[..NX]));
+    assert_eq!(stepped[DISTANCE], 250.0 / 3.6);
+    assert_eq!(bits(&stepped[INTEGRALS..]), bits(&continuous[INTEGRALS..]));
 }
