@@ -87,8 +87,9 @@ struct ReadPlan {
     vrs: Vec<u32>,
     /// What each reads.
     access: Vec<Access>,
-    /// When every one is a simulator output: their positions in the output vector.
-    sim_slots: Option<Vec<u8>>,
+    /// The positions in the output vector of the leading simulator outputs: all of
+    /// them when `sim_slots.len() == vrs.len()`, the usual read.
+    sim_slots: Vec<u8>,
     any_output: bool,
     any_state: bool,
     any_derivative: bool,
@@ -393,9 +394,9 @@ impl Model {
         let plan = &self.read_plan;
         // the usual read (a master fetching the simulator outputs it connects): the
         // values straight from the coach's output vector
-        if let Some(slots) = &plan.sim_slots {
+        if plan.sim_slots.len() == vrs.len() {
             let y = self.coach.outputs()?;
-            for (k, o) in slots.iter().zip(out.iter_mut()) {
+            for (k, o) in plan.sim_slots.iter().zip(out.iter_mut()) {
                 *o = y[*k as usize];
             }
             return Ok(());
@@ -449,15 +450,12 @@ impl Model {
             }
             plan.access.push(access);
         }
-        let slots: Option<Vec<u8>> = plan
-            .access
-            .iter()
-            .map(|a| match a {
+        plan.sim_slots.clear();
+        plan.sim_slots
+            .extend(plan.access.iter().map_while(|a| match a {
                 Access::SimOutput(k) => Some(*k),
                 _ => None,
-            })
-            .collect();
-        plan.sim_slots = slots;
+            }));
         plan.any_output = any_output;
         plan.any_state = any_state;
         plan.any_derivative = any_derivative;
