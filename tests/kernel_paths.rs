@@ -113,15 +113,15 @@ fn reference_step(
 }
 
 /// y = C x + D u, row by row: the vehicle columns and the non-zero inputs whose column
-/// is not all zero in the row's block of eight outputs (zero products within such a
-/// column are added: they matter for a non-finite state, where 0 x inf is NaN), and
-/// for a weighted acceleration its filter's dot product.
+/// is not all zero in the row's block of outputs ([`Discrete::output_block`]; zero
+/// products within such a column are added: they matter for a non-finite state, where
+/// 0 x inf is NaN), and for a weighted acceleration its filter's dot product.
 // matrix indices (i, j) address several arrays at once here
 #[allow(clippy::needless_range_loop)]
 fn reference_outputs(sys: &CoachSystem, x: &[f64; NX], u: &[f64; NU]) -> [f64; NY] {
     let in_block = |i: usize, m: &DMatrix<f64>, j: usize| {
-        let first = i / 8 * 8;
-        (first..(first + 8).min(NY)).any(|r| m[(r, j)] != 0.0)
+        let block = Discrete::output_block(i);
+        (0..NY).any(|r| Discrete::output_block(r) == block && m[(r, j)] != 0.0)
     };
     let mut y = [0.0; NY];
     for (i, out) in y.iter_mut().enumerate() {

@@ -5,6 +5,7 @@
 //! stored in row blocks of eight so that a step is a few short, register-resident
 //! multiply-adds; [`crate::sim::kernel`] compiles the body once per instruction set.
 
+use crate::model::matrices::{N_AXLES, N_DOF};
 use crate::model::points::Point;
 pub use crate::sim::exponential::{discretise_dense, expm_balanced};
 use crate::sim::kernel::Kernel;
@@ -66,6 +67,55 @@ const FILTER_LANES: usize = FILTER_BLOCKS + 1;
 const OUTPUT_BLOCKS: usize = 4;
 const _: () = assert!(N_FILTER == LANES && NX == N_VEHICLE + FILTER_BLOCKS * N_FILTER);
 
+/// Where output y sits in the output blocks (block `slot / 8`, lane `slot % 8`). The
+/// rows are grouped by the vehicle columns they depend on, so that three of the four
+/// blocks add only half of the columns:
+///
+/// - block 0: the carbody accelerations (every vehicle column and every input), the
+///   weighted accelerations (no vehicle column: W_ab has no feedthrough, so their rows
+///   are the filters' alone) and the two strokes;
+/// - block 1: the seven coordinates p (the first seven states, unit rows);
+/// - blocks 2 and 3: the seven rates, the two stroke rates and the two carbody
+///   velocities, which are M^-1 (x_2 + P eta): the momentum states and the axle inputs.
+const SLOT_OF_OUTPUT: [usize; NY] = {
+    let mut slots = [0; NY];
+    let mut y = 0;
+    while y < NY {
+        slots[y] = match y {
+            0..6 => y,                      // accelerations, weighted accelerations
+            6..13 => LANES + (y - 6),       // coordinates
+            13..20 => 2 * LANES + (y - 13), // rates
+            20..22 => 6 + (y - 20),         // strokes
+            _ => 3 * LANES + (y - 22),      // stroke rates, carbody velocities
+        };
+        y += 1;
+    }
+    slots
+};
+/// The vehicle columns `lo..hi` that output block b adds; its rows are zero in the others
+/// (checked for each discretisation: [`Discrete::structured`]).
+const BLOCK_COLUMNS: [(usize, usize); OUTPUT_BLOCKS] = [
+    (0, N_VEHICLE),
+    (0, N_DOF),
+    (N_DOF, N_VEHICLE),
+    (N_DOF, N_VEHICLE),
+];
+/// The inputs `0..n` that output block b adds: every input for the accelerations, none for
+/// the coordinates, the axle irregularities for the rates.
+const BLOCK_INPUTS: [usize; OUTPUT_BLOCKS] = [NU, 0, N_AXLES, N_AXLES];
+
+/// Whether output block `b` adds vehicle column `j` ([`BLOCK_COLUMNS`]).
+#[inline(always)]
+const fn adds_column(b: usize, j: usize) -> bool {
+    BLOCK_COLUMNS[b].0 <= j && j < BLOCK_COLUMNS[b].1
+}
+
+/// Whether output block `b` adds input `j` ([`BLOCK_INPUTS`]).
+#[inline(always)]
+const fn adds_input(b: usize, j: usize) -> bool {
+    j < BLOCK_INPUTS[b]
+}
+
 /// Position of state `i` in the padded layout.
 fn padded(i: usize) -> usize {
     if i < N_VEHICLE {
@@ -107,6 +157,10 @@ pub struct Discrete {
     d: [[Lane; OUTPUT_BLOCKS]; NU],
     /// Per input, bit b set when its column is not all zero in output block b.
     d_blocks: [u8; NU],
+    /// Whether C and D are zero outside [`BLOCK_COLUMNS`] and [`BLOCK_INPUTS`], so that
+    /// the outputs may skip those columns (always, for the coach's structure; a system
+    /// that breaks it takes the exact sparse loop).
+    structured: bool,
     /// Largest entry that the block layout drops (zero up to round-off).
     pub dropped_max: f64,
 }
@@ -131,6 +185,7 @@ impl Discrete {
             c_blocks: [0; N_VEHICLE],
             d: [[zero; OUTPUT_BLOCKS]; NU],
             d_blocks: [0; NU],
+            structured: false,
             dropped_max: 0.0,
         });
         let filter_of = |i: usize| (i >= N_VEHICLE).then(|| (i - N_VEHICLE) / N_FILTER);
@@ -153,7 +208,7 @@ impl Discrete {
             }
         }
         for y in 0..NY {
-            let (block, lane) = (y / LANES, y % LANES);
+            let (block, lane) = (SLOT_OF_OUTPUT[y] / LANES, SLOT_OF_OUTPUT[y] % LANES);
             for j in 0..NU {
                 out.d[j][block].0[lane] = sys.d[(y, j)];
             }
@@ -173,6 +228,14 @@ impl Discrete {
         };
         out.c_blocks = out.c_vehicle.each_ref().map(nonzero);
         out.d_blocks = out.d.each_ref().map(nonzero);
+        // every block a column is non-zero in must be one that adds it
+        let within = |mask: u8, adds: &dyn Fn(usize) -> bool| {
+            (0..OUTPUT_BLOCKS).all(|b| mask & 1 << b == 0 || adds(b))
+        };
+        out.structured = (out.c_blocks.iter().enumerate())
+            .all(|(j, mask)| within(*mask, &|b| adds_column(b, j)))
+            && (out.d_blocks.iter().enumerate())
+                .all(|(j, mask)| within(*mask, &|b| adds_input(b, j)));
         out.dropped_max = dropped;
         out
     }
@@ -188,6 +251,14 @@ impl Discrete {
     #[inline]
     pub fn outputs(&self, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
         self.outputs_on(self.kernel, x, u, y);
+    }
+
+    /// The output block that output `y` is computed in ([`SLOT_OF_OUTPUT`]): with a
+    /// non-finite state or input, a column reaches an output only if it is non-zero
+    /// somewhere in the output's block (where 0 x inf is NaN), so this is part of what
+    /// the outputs are then.
+    pub fn output_block(y: usize) -> usize {
+        SLOT_OF_OUTPUT[y] / LANES
     }
 
     /// [`Self::step`] on the path of `kernel` (the same bits on every path).
@@ -213,8 +284,8 @@ impl Discrete {
     #[inline]
     pub fn outputs_on(&self, kernel: Kernel, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
         let rows = kernel.outputs(self, x, u);
-        for (block, out) in rows.blocks.iter().zip(y.chunks_mut(LANES)) {
-            out.copy_from_slice(&block.0[..out.len()]);
+        for (out, slot) in y.iter_mut().zip(SLOT_OF_OUTPUT) {
+            *out = rows.blocks[slot / LANES].0[slot % LANES];
         }
         for (k, term) in rows.filters.iter().enumerate() {
             y[Output::WeightedAcceleration(Point::ALL[k]).index()] += term;
@@ -223,15 +294,23 @@ impl Discrete {
 
     /// Multiply-adds of one [`Self::step`] and [`Self::outputs`] with the inputs `u`
     /// and, for a ramp, their rates `du`, as the kernel executes them: 8 per column of a
-    /// row block (the padding rows included), none for a zero input or rate, the output
-    /// blocks over every vehicle column (their path for a finite state), and the three
-    /// filter dot products.
+    /// row block (the padding rows included), none for a zero input or rate, each
+    /// output block over the columns and inputs of its structure (their path for a
+    /// finite state), and the three filter dot products.
     pub fn multiply_adds(&self, u: &[f64; NU], du: Option<&[f64; NU]>) -> usize {
         let nonzero = |v: &[f64; NU]| v.iter().filter(|v| **v != 0.0).count();
         let (inputs, rates) = (nonzero(u), du.map_or(0, nonzero));
         let step = LANES * (STATE_BLOCKS * (N_VEHICLE + inputs + rates) + FILTER_BLOCKS * N_FILTER);
-        let outputs = LANES * OUTPUT_BLOCKS * (N_VEHICLE + inputs) + FILTER_BLOCKS * N_FILTER;
-        step + outputs
+        let output_columns: usize = (0..OUTPUT_BLOCKS)
+            .map(|b| {
+                let columns = (0..N_VEHICLE).filter(|j| adds_column(b, *j)).count();
+                let inputs = (0..NU)
+                    .filter(|j| u[*j] != 0.0 && adds_input(b, *j))
+                    .count();
+                columns + inputs
+            })
+            .sum();
+        step + LANES * output_columns + FILTER_BLOCKS * N_FILTER
     }
 
     /// The kernel of [`Self::step`], compiled once per instruction set by
@@ -310,9 +389,11 @@ impl Discrete {
     /// together.
     ///
     /// Columns that are all zero in a block are left out of it. With finite states and
-    /// inputs (always, short of a diverged run) adding their zero products changes no
-    /// bit, and the blocks are accumulated over every column without a branch; a
-    /// non-finite value (whose product with zero is NaN) takes the exact sparse loop.
+    /// inputs (always, short of a diverged run) leaving out their zero products changes
+    /// no bit, and each block adds the columns of its rows' structure
+    /// ([`BLOCK_COLUMNS`], [`BLOCK_INPUTS`]) without a branch; a non-finite value
+    /// (whose product with zero is NaN) takes the exact sparse loop over the non-zero
+    /// blocks of each column.
     #[inline(always)]
     pub(crate) fn output_rows(&self, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
         let mut finite = true;
@@ -323,16 +404,22 @@ impl Discrete {
             finite &= v.is_finite();
         }
         let mut acc = [[0.0; LANES]; OUTPUT_BLOCKS];
-        if finite {
-            for (col, &xj) in self.c_vehicle.iter().zip(x) {
-                for (a, c) in acc.iter_mut().zip(col) {
-                    axpy(a, &c.0, xj);
+        if finite && self.structured {
+            // the loops have constant bounds and are unrolled, so each block's column
+            // test is resolved at compile time: no branch, no zero products
+            for (j, (col, &xj)) in self.c_vehicle.iter().zip(x).enumerate() {
+                for (b, (a, c)) in acc.iter_mut().zip(col).enumerate() {
+                    if adds_column(b, j) {
+                        axpy(a, &c.0, xj);
+                    }
                 }
             }
-            for (col, &uj) in self.d.iter().zip(u) {
+            for (j, (col, &uj)) in self.d.iter().zip(u).enumerate() {
                 if uj != 0.0 {
-                    for (a, c) in acc.iter_mut().zip(col) {
-                        axpy(a, &c.0, uj);
+                    for (b, (a, c)) in acc.iter_mut().zip(col).enumerate() {
+                        if adds_input(b, j) {
+                            axpy(a, &c.0, uj);
+                        }
                     }
                 }
             }
@@ -449,5 +536,60 @@ mod tests {
             let d = Discrete::new(&sys, Key::new(h, op.zeta_c, op.damping_factor));
             assert!(d.dropped_max < 1e-13, "h = {h}: {}", d.dropped_max);
         }
+    }
+
+    #[test]
+    fn output_slots_are_distinct_and_in_the_blocks() {
+        let mut seen = [false; OUTPUT_BLOCKS * LANES];
+        for slot in SLOT_OF_OUTPUT {
+            assert!(!seen[slot], "slot {slot} twice");
+            seen[slot] = true;
+        }
+        // the weighted accelerations' filter terms are added by output index
+        for p in Point::ALL {
+            assert_eq!(
+                Discrete::output_block(Output::WeightedAcceleration(p).index()),
+                0
+            );
+        }
+    }
+
+    /// The outputs' fast path needs every discretisation of the coach to have the
+    /// structure of BLOCK_COLUMNS and BLOCK_INPUTS: for the default vehicle and with
+    /// each parameter changed by 30 %, at several damping settings and step sizes.
+    #[test]
+    fn every_coach_has_the_output_structure() {
+        use crate::model::matrices::Vehicle;
+        use crate::model::params::{PARAMETERS, VehicleParams};
+        use crate::sim::system::Operating;
+        let mut vehicles = vec![VehicleParams::default()];
+        for spec in PARAMETERS {
+            let mut p = VehicleParams::default();
+            *spec.value_mut(&mut p) *= 1.3;
+            vehicles.push(p);
+        }
+        let mut checked = 0;
+        for params in &vehicles {
+            let Ok(v) = Vehicle::new(params) else {
+                continue;
+            };
+            for damping_factor in [[1.0, 1.0], [0.0, 0.0], [0.3, 2.0]] {
+                let op = Operating {
+                    zeta_c: 0.15,
+                    damping_factor,
+                };
+                let sys = CoachSystem::new(&v, op);
+                for h in [1e-3, 0.05] {
+                    let d = Discrete::new(&sys, Key::new(h, op.zeta_c, op.damping_factor));
+                    assert!(
+                        d.structured,
+                        "{params:?}, factors {damping_factor:?}, h = {h}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        // a few changed geometries are not valid vehicles; most are
+        assert!(checked >= 6 * PARAMETERS.len() * 2 / 3, "{checked}");
     }
 }
