@@ -10,10 +10,11 @@
 //! default, so that every other test (the golden traces too) can run on it.
 
 use nalgebra::DMatrix;
+use railride::model::points::Point;
 use railride::sim::discrete::{CACHE_SIZE, Cache, Discrete, Key, discretise_dense};
 use railride::sim::kernel::{Kernel, Path};
 use railride::sim::system::{N_FILTER, N_VEHICLE};
-use railride::sim::{CoachSystem, NU, NX, NY, Operating};
+use railride::sim::{CoachSystem, NU, NX, NY, Operating, Output, Simulator};
 use railride::track::rng::Xoshiro256StarStar;
 use railride::{Vehicle, VehicleParams};
 
@@ -197,6 +198,14 @@ fn every_path_gives_the_bits_of_the_scalar_loop() {
                 let du = (trial % 2 == 1).then_some(&du);
                 let want = reference_step(&dense, &x, &u, du);
                 let want_y = reference_outputs(&sys, &x, &u);
+                // the weighted accelerations alone, as the comfort statistics take them
+                let weighted = disc.weighted_accelerations(&x, &u);
+                let case = format!("h = {h}, factors {damping_factor:?}, trial {trial}");
+                assert_bits(
+                    &weighted,
+                    &[3, 4, 5].map(|i| want_y[i]),
+                    &format!("weighted, {case}"),
+                );
                 for k in &kernels {
                     let mut got = x;
                     disc.step_on(*k, &mut got, &u, du);
@@ -214,6 +223,45 @@ fn every_path_gives_the_bits_of_the_scalar_loop() {
         }
     }
     println!("{compared} steps and output sets compared bit for bit");
+}
+
+/// A simulator whose outputs are not read after each step computes only the weighted
+/// accelerations for the comfort statistics; they, and the outputs when read, are the
+/// bits of a simulator whose outputs are read after every step (ramped inputs, damping
+/// factors that move, a step size that changes).
+#[test]
+fn the_weighted_accelerations_alone_are_the_outputs_bits() {
+    let vehicle = Vehicle::new(&VehicleParams::default()).unwrap();
+    let mut reading = Simulator::new(vehicle.clone(), 0.15, 1e-3).unwrap();
+    let mut sparing = Simulator::new(vehicle, 0.15, 1e-3).unwrap();
+    let mut rng = Random(Xoshiro256StarStar::seed_from_u64(29));
+    let weighted = |y: &[f64; NY]| Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
+    for k in 0..3000 {
+        for sim in [&mut reading, &mut sparing] {
+            if k % 500 == 0 {
+                let f = [1.0, 0.3, 2.0][k / 500 % 3];
+                sim.set_damping_factor(0, f).unwrap();
+                sim.set_damping_factor_rate(1, [0.0, 5.0, -5.0][k / 500 % 3]);
+            }
+        }
+        let u: [f64; NU] = std::array::from_fn(|j| rng.value([1e-3, 1e4][j / 4]));
+        let du: [f64; NU] = std::array::from_fn(|j| rng.value([1e-2, 1e5][j / 4]));
+        let h = if k % 700 < 350 { 1e-3 } else { 2.5e-4 };
+        for sim in [&mut reading, &mut sparing] {
+            for j in 0..NU {
+                sim.set_linear_input(j, u[j]);
+                sim.set_linear_rate(j, du[j]);
+            }
+            sim.step(h).unwrap();
+        }
+        let want = *reading.outputs();
+        let case = format!("step {k}");
+        assert_bits(&sparing.weighted_accelerations(), &weighted(&want), &case);
+        // read now and then: the step after a read computes all outputs at once
+        if k % 7 == 3 {
+            assert_bits(sparing.outputs(), &want, &case);
+        }
+    }
 }
 
 /// A long trajectory (held, then ramped inputs) stays bit-identical on every path, and

@@ -25,7 +25,7 @@
 use crate::error::{Error, Range};
 use crate::model::points::Point;
 use crate::ride::en12299::ComfortStatistics;
-use crate::sim::{Output, Simulator};
+use crate::sim::Simulator;
 use crate::snapshot::{ByteReader, ByteWriter};
 use crate::track::{AxleOffsets, TrackSource, TrackSourceKind};
 
@@ -197,8 +197,7 @@ impl RideDrive {
             let s = ComfortStatistics::new(step_s.min(crate::ride::en12299::BLOCK_DURATION_S))?;
             self.comfort = Some([s.clone(), s.clone(), s]);
         }
-        let y = sim.outputs();
-        let aw = Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
+        let aw = sim.weighted_accelerations();
         let stats = self.comfort.as_mut().expect("created above");
         for (s, a) in stats.iter_mut().zip(aw) {
             s.push_for(a, step_s)?;

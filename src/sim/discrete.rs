@@ -161,6 +161,10 @@ pub struct Discrete {
     /// the outputs may skip those columns (always, for the coach's structure; a system
     /// that breaks it takes the exact sparse loop).
     structured: bool,
+    /// Whether the weighted accelerations' rows of C and D are zero on the vehicle
+    /// states and the inputs (W_ab has no feedthrough), so that
+    /// [`Self::weighted_accelerations`] may take them from the filters alone.
+    weighted_alone: bool,
     /// Largest entry that the block layout drops (zero up to round-off).
     pub dropped_max: f64,
 }
@@ -186,6 +190,7 @@ impl Discrete {
             d: [[zero; OUTPUT_BLOCKS]; NU],
             d_blocks: [0; NU],
             structured: false,
+            weighted_alone: false,
             dropped_max: 0.0,
         });
         let filter_of = |i: usize| (i >= N_VEHICLE).then(|| (i - N_VEHICLE) / N_FILTER);
@@ -236,8 +241,50 @@ impl Discrete {
             .all(|(j, mask)| within(*mask, &|b| adds_column(b, j)))
             && (out.d_blocks.iter().enumerate())
                 .all(|(j, mask)| within(*mask, &|b| adds_input(b, j)));
+        out.weighted_alone = Point::ALL.iter().all(|p| {
+            let slot = SLOT_OF_OUTPUT[Output::WeightedAcceleration(*p).index()];
+            let zero = |col: &[Lane; OUTPUT_BLOCKS]| col[slot / LANES].0[slot % LANES] == 0.0;
+            out.c_vehicle.iter().all(zero) && out.d.iter().all(zero)
+        });
         out.dropped_max = dropped;
         out
+    }
+
+    /// The weighted accelerations at C, B1 and B2 of [`Self::outputs`], the same bits,
+    /// without the other outputs: what the comfort statistics need after every step.
+    /// W_ab has no feedthrough, so their rows are zero on the vehicle states and the
+    /// inputs, and each is its filter's dot product added to the +0 that those zero
+    /// products sum to in the outputs. A non-finite vehicle state or input (whose
+    /// product with zero is NaN) takes the whole outputs.
+    pub fn weighted_accelerations(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; FILTER_BLOCKS] {
+        // v * 0 is NaN exactly for an infinite or NaN v, and a NaN survives the sums: a
+        // finiteness test without a branch or an integer compare per value (the x86-64
+        // baseline has no 64-bit vector compare)
+        let (vehicle, _) = x.split_first_chunk::<N_VEHICLE>().expect("NX > N_VEHICLE");
+        let mut probe = [0.0; 2];
+        for pair in vehicle.chunks_exact(2) {
+            probe[0] += pair[0] * 0.0;
+            probe[1] += pair[1] * 0.0;
+        }
+        for pair in u.chunks_exact(2) {
+            probe[0] += pair[0] * 0.0;
+            probe[1] += pair[1] * 0.0;
+        }
+        if self.weighted_alone && probe[0] + probe[1] == 0.0 {
+            let dots = self.filter_dots(x);
+            std::array::from_fn(|k| 0.0 + dots[k])
+        } else {
+            self.weighted_of_outputs(x, u)
+        }
+    }
+
+    /// The weighted accelerations taken from all outputs (a non-finite value).
+    #[cold]
+    #[inline(never)]
+    fn weighted_of_outputs(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; FILTER_BLOCKS] {
+        let mut y = [0.0; NY];
+        self.outputs(x, u, &mut y);
+        Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()])
     }
 
     /// x <- Phi x + Gamma0 u (+ Gamma1 du when `du` is given), on the widest
@@ -443,9 +490,19 @@ impl Discrete {
         }
         // added to the rows by the caller: kept apart, the three rows do not split the
         // vector registers of the first block
-        // Each filter's dot product adds its products in column order, p0 + p1 + ... + p7
-        // (what the sum of an iterator gives: it starts from -0, and -0 + p0 is p0), one
-        // filter per lane.
+        let dots = self.filter_dots(x);
+        let filters = std::array::from_fn(|k| dots[k]);
+        OutputRows {
+            blocks: acc.map(Lane),
+            filters,
+        }
+    }
+
+    /// Each filter's dot product of its weighted-output row with its states, adding the
+    /// products in column order, p0 + p1 + ... + p7 (what the sum of an iterator gives:
+    /// it starts from -0, and -0 + p0 is p0), one filter per lane.
+    #[inline(always)]
+    fn filter_dots(&self, x: &[f64; NX]) -> [f64; FILTER_LANES] {
         let mut dots = [0.0; FILTER_LANES];
         for (j, c) in self.c_filter.iter().enumerate() {
             let z0 = N_VEHICLE + j;
@@ -454,11 +511,7 @@ impl Discrete {
                 *d = if j == 0 { c * z } else { *d + c * z };
             }
         }
-        let filters = std::array::from_fn(|k| dots[k]);
-        OutputRows {
-            blocks: acc.map(Lane),
-            filters,
-        }
+        dots
     }
 }
 
@@ -555,7 +608,8 @@ mod tests {
     }
 
     /// The outputs' fast path needs every discretisation of the coach to have the
-    /// structure of BLOCK_COLUMNS and BLOCK_INPUTS: for the default vehicle and with
+    /// structure of BLOCK_COLUMNS and BLOCK_INPUTS, and the weighted accelerations'
+    /// rows must be zero on the vehicle states and the inputs: for the default vehicle and with
     /// each parameter changed by 30 %, at several damping settings and step sizes.
     #[test]
     fn every_coach_has_the_output_structure() {
@@ -581,10 +635,9 @@ mod tests {
                 let sys = CoachSystem::new(&v, op);
                 for h in [1e-3, 0.05] {
                     let d = Discrete::new(&sys, Key::new(h, op.zeta_c, op.damping_factor));
-                    assert!(
-                        d.structured,
-                        "{params:?}, factors {damping_factor:?}, h = {h}"
-                    );
+                    let case = format!("{params:?}, factors {damping_factor:?}, h = {h}");
+                    assert!(d.structured, "{case}");
+                    assert!(d.weighted_alone, "{case}");
                     checked += 1;
                 }
             }

@@ -8,9 +8,10 @@
 
 use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
+use crate::model::points::Point;
 use crate::sim::continuous::{Continuous, ContinuousCache, OperatingKey};
 use crate::sim::discrete::{Cache, Key};
-use crate::sim::system::{CoachSystem, FORCE, NU, NX, NY, Operating};
+use crate::sim::system::{CoachSystem, FORCE, NU, NX, NY, Operating, Output};
 
 /// The irregularity under the four axles at the start of a step and its rate over it.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -75,6 +76,12 @@ pub struct Simulator {
     continuous: ContinuousCache,
     outputs: [f64; NY],
     outputs_valid: bool,
+    /// Whether [`Self::outputs`] was called since the last step.
+    outputs_read: bool,
+    /// Whether it was called between the two steps before: then
+    /// [`Self::weighted_accelerations`] computes all outputs at once (a master that
+    /// reads them after every step), else only the three weighted accelerations.
+    outputs_read_last_step: bool,
 }
 
 /// The plain-data part of a simulator that an FMU state saves and restores.
@@ -114,6 +121,8 @@ impl Simulator {
             continuous: ContinuousCache::default(),
             outputs: [0.0; NY],
             outputs_valid: false,
+            outputs_read: false,
+            outputs_read_last_step: true,
         })
     }
 
@@ -282,6 +291,8 @@ impl Simulator {
         self.time_s += step_s;
         self.last_step_s = step_s;
         self.outputs_valid = false;
+        self.outputs_read_last_step = self.outputs_read;
+        self.outputs_read = false;
         Ok(())
     }
 
@@ -297,6 +308,12 @@ impl Simulator {
 
     /// All outputs at the current time (see [`crate::sim::Output`]).
     pub fn outputs(&mut self) -> &[f64; NY] {
+        self.outputs_read = true;
+        self.current_outputs()
+    }
+
+    /// The outputs, computed if they are not current.
+    fn current_outputs(&mut self) -> &[f64; NY] {
         if !self.outputs_valid {
             let key = Key::new(self.last_step_s, self.zeta_c, self.inputs.damping_factor);
             let (vehicle, operating) = (&self.vehicle, self.operating());
@@ -305,6 +322,23 @@ impl Simulator {
             self.outputs_valid = true;
         }
         &self.outputs
+    }
+
+    /// The weighted accelerations at C, B1 and B2 now, the bits of [`Self::outputs`]:
+    /// what the comfort statistics need after every step. When the outputs were not
+    /// read after the step before, they are computed alone
+    /// ([`crate::sim::discrete::Discrete::weighted_accelerations`]), and the other
+    /// outputs only if they are read; else all outputs are computed now, as a master
+    /// that reads them after every step will need them.
+    pub fn weighted_accelerations(&mut self) -> [f64; 3] {
+        if self.outputs_valid || self.outputs_read_last_step {
+            let y = self.current_outputs();
+            return Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
+        }
+        let key = Key::new(self.last_step_s, self.zeta_c, self.inputs.damping_factor);
+        let (vehicle, operating) = (&self.vehicle, self.operating());
+        let disc = self.cache.get(key, || CoachSystem::new(vehicle, operating));
+        disc.weighted_accelerations(&self.state, &self.inputs.linear)
     }
 
     /// The plain data to save.
