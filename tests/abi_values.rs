@@ -391,3 +391,45 @@ fn a_tolerance_is_noted_not_warned() {
         }
     }
 }
+
+/// The Real getter plans each list once: outputs read all in order (one copy from the
+/// output vector), a run from the middle, reversed, with gaps, repeated, or with a
+/// parameter among them give the bits of reading each output alone.
+#[test]
+fn every_list_of_outputs_reads_the_values_of_single_reads() {
+    let api = library();
+    let i = Instance::in_state(&api, State::StepComplete);
+    let out = outputs();
+    let mid: Vec<u32> = out[5..17].to_vec();
+    let reversed: Vec<u32> = out.iter().rev().copied().collect();
+    let gaps: Vec<u32> = out.iter().step_by(3).copied().collect();
+    let repeated: Vec<u32> = vec![out[2], out[2], out[3]];
+    let mut mixed = out[..4].to_vec();
+    mixed.insert(2, vr_named("vehicle.speed"));
+    let lists = [out.clone(), mid, reversed, gaps, repeated, mixed];
+    // SAFETY: valid pointers and lengths throughout.
+    unsafe {
+        let eta: Vec<u32> = Axle::ALL
+            .iter()
+            .map(|a| vr(Binding::Input(Input::AxleHeight(*a))))
+            .collect();
+        for k in 0..40 {
+            let t = k as f64 * 1e-3;
+            let e: Vec<f64> = (0..4).map(|j| 1e-3 * (7.0 * t - j as f64).sin()).collect();
+            assert_eq!((i.api.set_real)(i.c, eta.as_ptr(), 4, e.as_ptr()), 0);
+            assert_eq!((i.api.do_step)(i.c, t, 1e-3, 1), 0, "step {k}");
+            // the lists in turn, a different one first at each step
+            for n in 0..lists.len() {
+                let list = &lists[(n + k) % lists.len()];
+                let mut got = vec![0.0; list.len()];
+                let status = (i.api.get_real)(i.c, list.as_ptr(), list.len(), got.as_mut_ptr());
+                assert_eq!(status, 0);
+                for (vr, value) in list.iter().zip(&got) {
+                    let mut alone = 0.0;
+                    assert_eq!((i.api.get_real)(i.c, vr, 1, &mut alone), 0);
+                    assert_eq!(value.to_bits(), alone.to_bits(), "vr {vr}, step {k}");
+                }
+            }
+        }
+    }
+}

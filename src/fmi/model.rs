@@ -90,6 +90,9 @@ struct ReadPlan {
     /// The positions in the output vector of the leading simulator outputs: all of
     /// them when `sim_slots.len() == vrs.len()`, the usual read.
     sim_slots: Vec<u8>,
+    /// The first of `sim_slots` when they are consecutive (outputs read in the order of
+    /// the output vector, as a master connecting all of them does): one copy.
+    sim_run_from: Option<usize>,
     any_output: bool,
     any_state: bool,
     any_derivative: bool,
@@ -396,8 +399,17 @@ impl Model {
         // values straight from the coach's output vector
         if plan.sim_slots.len() == vrs.len() {
             let y = self.coach.outputs()?;
-            for (k, o) in plan.sim_slots.iter().zip(out.iter_mut()) {
-                *o = y[*k as usize];
+            match plan.sim_run_from {
+                Some(first) => {
+                    // consecutive slots of the output vector, so first + n <= NY
+                    let n = plan.sim_slots.len().min(out.len());
+                    out[..n].copy_from_slice(&y[first..first + n]);
+                }
+                None => {
+                    for (k, o) in plan.sim_slots.iter().zip(out.iter_mut()) {
+                        *o = y[*k as usize];
+                    }
+                }
             }
             return Ok(());
         }
@@ -456,6 +468,12 @@ impl Model {
                 Access::SimOutput(k) => Some(*k),
                 _ => None,
             }));
+        let consecutive = plan
+            .sim_slots
+            .windows(2)
+            .all(|w| w[1] == w[0].wrapping_add(1));
+        plan.sim_run_from =
+            (consecutive && !plan.sim_slots.is_empty()).then(|| plan.sim_slots[0] as usize);
         plan.any_output = any_output;
         plan.any_state = any_state;
         plan.any_derivative = any_derivative;
