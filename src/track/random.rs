@@ -269,45 +269,69 @@ impl RandomTrack {
     }
 
     /// The grid cell holding `distance_m` and the position in it, generating forward
-    /// as needed.
+    /// as needed. Inlined into the height queries, which the stepping makes for four
+    /// axles at every step: a call per axle returning a `Result` through memory cost
+    /// more than the lookup itself. The errors are built out of line.
+    #[inline(always)]
     fn locate(&mut self, distance_m: f64) -> Result<(u64, f64), Error> {
         let u = (distance_m - RAIL_START_M) / self.spacing_m;
         if !(0.0..1e15).contains(&u) {
-            return Err(Error::parameter(
-                "random track distance [m]",
-                distance_m,
-                Range::closed(RAIL_START_M, RAIL_START_M + 1e15 * self.spacing_m),
-            ));
+            return Err(self.off_rail(distance_m));
         }
-        // u >= 0, so truncation is the floor (without a libm call on plain x86-64)
-        let k = u as u64;
+        // 0 <= u < 1e15 (checked above), so the truncation is the floor (without a
+        // libm call) and k < 2^53: k as f64 is exact. Through i64 rather than u64: x86-64
+        // has no unsigned conversions before AVX-512, and i64 -> f64 is one instruction
+        // where u64 -> f64 takes six (f64 -> i64 also a few fewer than f64 -> u64).
+        let k = u as i64;
         let frac = u - k as f64;
+        let k = k as u64;
         while self.newest_index < k + 1 {
             self.advance();
         }
-        let cap = self.ring.len() as u64;
-        if k + cap <= self.newest_index {
-            return Err(Error::parameter(
-                "random track distance [m]",
-                distance_m,
-                Range::closed(self.oldest_distance_m(), f64::INFINITY)
-                    .describe("no further back than the kept history"),
-            ));
+        if k + self.ring.len() as u64 <= self.newest_index {
+            return Err(self.forgotten(distance_m));
         }
         Ok((k, frac))
     }
 
-    /// The height of grid point `index`, which must be in the kept history (as
-    /// `locate` ensures): counted back from the newest slot.
-    fn grid_height(&self, index: u64) -> f64 {
+    /// The error of a distance before the rail start or past its grid.
+    #[cold]
+    #[inline(never)]
+    fn off_rail(&self, distance_m: f64) -> Error {
+        Error::parameter(
+            "random track distance [m]",
+            distance_m,
+            Range::closed(RAIL_START_M, RAIL_START_M + 1e15 * self.spacing_m),
+        )
+    }
+
+    /// The error of a distance behind the kept history.
+    #[cold]
+    #[inline(never)]
+    fn forgotten(&self, distance_m: f64) -> Error {
+        Error::parameter(
+            "random track distance [m]",
+            distance_m,
+            Range::closed(self.oldest_distance_m(), f64::INFINITY)
+                .describe("no further back than the kept history"),
+        )
+    }
+
+    /// The heights of grid points `index` and `index + 1`, which must be in the kept
+    /// history (as `locate` ensures): counted back from the newest slot, the second
+    /// the slot after the first.
+    #[inline(always)]
+    fn grid_heights(&self, index: u64) -> (f64, f64) {
+        let len = self.ring.len();
         let back = (self.newest_index - index) as usize;
-        debug_assert!(back < self.ring.len(), "grid point {index} is not kept");
+        debug_assert!(back < len && back >= 1, "grid cell {index} is not kept");
         let slot = if back <= self.newest_slot {
             self.newest_slot - back
         } else {
-            self.newest_slot + self.ring.len() - back
+            self.newest_slot + len - back
         };
-        self.ring[slot]
+        let next = if slot + 1 >= len { 0 } else { slot + 1 };
+        (self.ring[slot], self.ring[next])
     }
 
     /// Rail height \[m\] at `distance_m`, linear between grid points.
@@ -316,9 +340,22 @@ impl RandomTrack {
     /// ([`Self::oldest_distance_m`]); queries ahead of the generated rail extend it, at
     /// a cost proportional to the distance jumped (about 30 ns per grid point).
     pub fn height_at(&mut self, distance_m: f64) -> Result<f64, Error> {
-        let (k, frac) = self.locate(distance_m)?;
-        let (a, b) = (self.grid_height(k), self.grid_height(k + 1));
-        Ok(a + frac * (b - a))
+        let [h] = self.heights_at([distance_m])?;
+        Ok(h)
+    }
+
+    /// Rail heights \[m\] at several distances: [`Self::height_at`] of each in turn
+    /// (the same bits, the same rail generated, the first error), in one call with the
+    /// lookups inlined, for the four axles of a step.
+    #[inline]
+    pub fn heights_at<const N: usize>(&mut self, distances_m: [f64; N]) -> Result<[f64; N], Error> {
+        let mut heights = [0.0; N];
+        for (h, distance_m) in heights.iter_mut().zip(distances_m) {
+            let (k, frac) = self.locate(distance_m)?;
+            let (a, b) = self.grid_heights(k);
+            *h = a + frac * (b - a);
+        }
+        Ok(heights)
     }
 
     /// Rail height \[m\] and slope d eta / ds \[m/m\] at `distance_m`. The slope is that of
@@ -326,7 +363,7 @@ impl RandomTrack {
     /// hold in the FMU reproduces the interpolated rail within a cell.
     pub fn height_and_slope_at(&mut self, distance_m: f64) -> Result<(f64, f64), Error> {
         let (k, frac) = self.locate(distance_m)?;
-        let (a, b) = (self.grid_height(k), self.grid_height(k + 1));
+        let (a, b) = self.grid_heights(k);
         Ok((a + frac * (b - a), (b - a) / self.spacing_m))
     }
 

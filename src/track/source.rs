@@ -264,12 +264,7 @@ impl TrackSource {
         let at = axles.axle_distances_m(centre_distance_m);
         Ok(match self {
             Self::Harmonic(h) => Some(at.map(|x| h.height_at(x))),
-            Self::Random(r) => Some([
-                r.height_at(at[0])?,
-                r.height_at(at[1])?,
-                r.height_at(at[2])?,
-                r.height_at(at[3])?,
-            ]),
+            Self::Random(r) => Some(r.heights_at(at)?),
             Self::Axles | Self::Profile(_) => None,
         })
     }

@@ -123,6 +123,61 @@ fn heights_do_not_depend_on_query_pattern() {
     );
 }
 
+/// The lookup as first written, one distance at a time: a saturating u64 floor and the
+/// grid point read as `ring[k % len]`, the ring's invariant. `None` where it refuses.
+fn reference_height(t: &mut RandomTrack, distance_m: f64) -> Option<f64> {
+    let u = (distance_m - RAIL_START_M) / t.spacing_m;
+    if !(0.0..1e15).contains(&u) {
+        return None;
+    }
+    let k = u as u64;
+    let frac = u - k as f64;
+    while t.newest_index < k + 1 {
+        t.advance();
+    }
+    let len = t.ring.len() as u64;
+    if k + len <= t.newest_index {
+        return None;
+    }
+    let (a, b) = (t.ring[(k % len) as usize], t.ring[((k + 1) % len) as usize]);
+    Some(a + frac * (b - a))
+}
+
+/// The four-axle query of the stepping (lookups inlined, the grid slots counted from the
+/// newest) against the reference lookup: the same bits over a ride whose short history
+/// wraps the ring thousands of times, with uneven steps and a jump, and the same refusal
+/// (and rail generated up to it) for an axle behind the history or before the rail.
+#[test]
+fn heights_at_matches_the_reference_lookup() {
+    let offsets = [9.78, 7.28, -7.28, -9.78];
+    let mut fast = RandomTrack::with_history(low(), 21, DEFAULT_SPACING_M, 25.0).unwrap();
+    let mut reference = fast.clone();
+    let mut x = -80.0;
+    for i in 0..20_000 {
+        x += [0.0555, 0.013, 0.0833, 0.025][i % 4] + if i == 7000 { 400.0 } else { 0.0 };
+        let at = offsets.map(|d| x + d);
+        let heights = fast.heights_at(at).unwrap();
+        for (h, d) in heights.iter().zip(at) {
+            assert_eq!(
+                h.to_bits(),
+                reference_height(&mut reference, d).unwrap().to_bits()
+            );
+        }
+        assert_eq!(fast, reference);
+        let [h] = fast.heights_at([at[2]]).unwrap();
+        assert_eq!(h.to_bits(), fast.height_at(at[2]).unwrap().to_bits());
+    }
+    for bad in [x - 30.0, RAIL_START_M - 1.0, f64::NAN] {
+        let mut fast = fast.clone();
+        let mut reference = fast.clone();
+        let at = [x + 60.0, x, bad, x - 1.0];
+        assert!(fast.heights_at(at).is_err());
+        assert!(reference_height(&mut reference, at[0]).is_some());
+        assert!(reference_height(&mut reference, at[2]).is_none());
+        assert_eq!(fast, reference);
+    }
+}
+
 #[test]
 fn interpolation_is_linear_between_grid_points() {
     let mut t = RandomTrack::new(low(), 3, 0.1).unwrap();
