@@ -52,8 +52,8 @@ use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
 use crate::model::params::{PARAMETERS, VehicleParams};
 use crate::model::parts::Axle;
-use crate::model::points::Point;
 use crate::ride::RideDrive;
+use crate::ride::en12299::ComfortStatistics;
 use crate::sim::Simulator;
 use crate::sim::system::NY;
 use crate::track::TrackSourceKind;
@@ -105,6 +105,10 @@ impl Setting {
         }
     }
 }
+
+/// What [`Coach::stepping_outputs`] lends: the simulator outputs and the comfort
+/// statistics at C, B1, B2 (`None` before the first step).
+pub type SteppingOutputs<'a> = (&'a [f64; NY], Option<&'a [ComfortStatistics; 3]>);
 
 /// A value and its rate over the following steps (a first-order hold).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -581,25 +585,32 @@ impl Coach {
                 Observable::Sim(o) => self.continuous_outputs().map_or(f64::NAN, |y| y[o.index()]),
                 Observable::Distance => self.drive.distance_m(),
                 Observable::AppliedHeight(a) => self.sim.inputs().linear[a.index()],
-                Observable::Comfort(what, point) => {
-                    let k = Point::ALL.iter().position(|p| *p == point).unwrap_or(0);
-                    self.continuous_comfort(what, k)
-                }
+                Observable::Comfort(what, point) => self.continuous_comfort(what, point.index()),
             };
         }
         match q {
             Observable::Sim(o) => self.sim.outputs()[o.index()],
             Observable::Distance => self.drive.distance_m(),
             Observable::AppliedHeight(a) => self.sim.inputs().linear[a.index()],
-            Observable::Comfort(what, point) => match self.drive.comfort_at(point) {
-                None => 0.0,
-                Some(s) => match what {
-                    ComfortOutput::Rms5 => s.rms5(),
-                    ComfortOutput::NMv => s.n_mv(),
-                    ComfortOutput::NGauss => s.n_gauss(),
-                },
-            },
+            Observable::Comfort(what, point) => self
+                .drive
+                .comfort_at(point)
+                .map_or(0.0, |stats| what.of(stats)),
         }
+    }
+
+    /// A stepping coach's simulator outputs and comfort statistics (`None` before the
+    /// first step), brought up to date as [`Self::outputs`] does: what a master reading
+    /// the comfort outputs at every step needs, borrowed together so that they are read
+    /// in place, without copying the output vector or going through [`Self::observed`]
+    /// for each value. `None` for a coach in continuous time, whose outputs and
+    /// statistics are computed on demand (read them through those two).
+    pub fn stepping_outputs(&mut self) -> Result<Option<SteppingOutputs<'_>>, Error> {
+        if self.continuous.is_some() {
+            return Ok(None);
+        }
+        self.refresh()?;
+        Ok(Some((self.sim.outputs(), self.drive.comfort())))
     }
 
     /// Forgets the comfort statistics (the next step starts them again), e.g. after a

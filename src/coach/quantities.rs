@@ -8,6 +8,7 @@ use crate::error::Range;
 use crate::model::params::VehicleParam;
 use crate::model::parts::{Axle, Bogie};
 use crate::model::points::Point;
+use crate::ride::en12299::ComfortStatistics;
 use crate::sim::Output;
 use crate::sim::stepper::{damping_factor_range, zeta_range};
 use crate::sim::system::{ETA, FORCE};
@@ -222,6 +223,18 @@ pub enum ComfortOutput {
     NMv,
     /// 6 Phi^-1(0.95) times the running rms.
     NGauss,
+}
+
+impl ComfortOutput {
+    /// This statistic of a stepping coach's sampled statistics at one point.
+    #[inline]
+    pub fn of(self, stats: &ComfortStatistics) -> f64 {
+        match self {
+            ComfortOutput::Rms5 => stats.rms5(),
+            ComfortOutput::NMv => stats.n_mv(),
+            ComfortOutput::NGauss => stats.n_gauss(),
+        }
+    }
 }
 
 /// Something the coach computes.

@@ -8,7 +8,7 @@
 //! ([`Names`]): FMI 2.0 says `fmi2SetInteger`, FMI 3.0 `fmi3SetInt32`.
 
 use crate::coach::{
-    Coach, CoachState, ContinuousState, EventUpdate, Frame, Input, Known, Lifecycle,
+    Coach, CoachState, ComfortOutput, ContinuousState, EventUpdate, Frame, Input, Known, Lifecycle,
     N_CONTINUOUS_STATES, Observable, Parameter, Setting, Unknown,
 };
 use crate::error::Error;
@@ -90,9 +90,22 @@ struct ReadPlan {
     /// The positions in the output vector of the leading simulator outputs: all of
     /// them when `sim_slots.len() == vrs.len()`, the usual read.
     sim_slots: Vec<u8>,
+    /// The reads of a list of only simulator outputs and comfort statistics (the
+    /// comfort outputs a master fetches at every step), resolved to what each reads in
+    /// the stepping coach's outputs and statistics; empty for any other list.
+    view: Vec<ViewRead>,
     any_output: bool,
     any_state: bool,
     any_derivative: bool,
+}
+
+/// One value of a read plan's `view`, for [`Coach::stepping_outputs`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ViewRead {
+    /// A simulator output: its position in the output vector.
+    Sim(u8),
+    /// A comfort statistic at the point of that index.
+    Comfort(ComfortOutput, u8),
 }
 
 /// A checked list of value references for the Real setter (see [`ReadPlan`]), valid
@@ -401,6 +414,19 @@ impl Model {
             }
             return Ok(());
         }
+        // only simulator outputs and comfort statistics (a master fetching the comfort
+        // outputs): read in place from a stepping coach, as Coach::observed reads them
+        if !plan.view.is_empty()
+            && let Some((y, stats)) = self.coach.stepping_outputs()?
+        {
+            for (read, o) in plan.view.iter().zip(out.iter_mut()) {
+                *o = match *read {
+                    ViewRead::Sim(k) => y[k as usize],
+                    ViewRead::Comfort(what, k) => stats.map_or(0.0, |s| what.of(&s[k as usize])),
+                };
+            }
+            return Ok(());
+        }
         // the outputs bring the coach up to date (in initialization mode the static
         // equilibrium under the inputs set so far), which the states are read from too
         let y = if plan.any_output || plan.any_state {
@@ -433,6 +459,7 @@ impl Model {
         let plan = &mut self.read_plan;
         plan.vrs.clear();
         plan.access.clear();
+        plan.view.clear();
         let (mut any_output, mut any_state, mut any_derivative) = (false, false, false);
         for vr in vrs {
             let access = match self.access.get(*vr as usize) {
@@ -456,6 +483,18 @@ impl Model {
                 Access::SimOutput(k) => Some(*k),
                 _ => None,
             }));
+        for access in &plan.access {
+            plan.view.push(match *access {
+                Access::SimOutput(k) => ViewRead::Sim(k),
+                Access::Output(Observable::Comfort(what, point)) => {
+                    ViewRead::Comfort(what, point.index() as u8)
+                }
+                _ => {
+                    plan.view.clear();
+                    break;
+                }
+            });
+        }
         plan.any_output = any_output;
         plan.any_state = any_state;
         plan.any_derivative = any_derivative;
@@ -749,3 +788,6 @@ impl Model {
         Ok(self.coach.completed_integrator_step()?)
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -17,6 +17,12 @@ impl Point {
     /// All points, in output order.
     pub const ALL: [Point; 3] = [Point::C, Point::B1, Point::B2];
 
+    /// The point's position in [`Self::ALL`], and so in every array kept per point
+    /// (statistics, filters): the declaration order, read without a search.
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
     /// Where the point is, in words ("above the front bogie pivot B1"), for variable
     /// descriptions.
     pub fn location(self) -> &'static str {
@@ -70,5 +76,17 @@ impl std::str::FromStr for Point {
             .into_iter()
             .find(|p| p.name().eq_ignore_ascii_case(s))
             .ok_or_else(|| format!("unknown point `{s}`: expected C, B1 or B2"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Point;
+
+    #[test]
+    fn index_is_the_position_in_all() {
+        for (k, p) in Point::ALL.into_iter().enumerate() {
+            assert_eq!(p.index(), k);
+        }
     }
 }

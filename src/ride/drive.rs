@@ -91,8 +91,7 @@ impl RideDrive {
 
     /// The statistics at one point (`None` before the first step).
     pub fn comfort_at(&self, point: Point) -> Option<&ComfortStatistics> {
-        let k = Point::ALL.iter().position(|p| *p == point).unwrap_or(0);
-        self.comfort.as_ref().map(|c| &c[k])
+        self.comfort.as_ref().map(|c| &c[point.index()])
     }
 
     /// Forgets the statistics (the next step starts them again), e.g. after a settling
