@@ -8,14 +8,15 @@
 //! ([`Names`]): FMI 2.0 says `fmi2SetInteger`, FMI 3.0 `fmi3SetInt32`.
 
 use crate::coach::{
-    Coach, CoachState, ContinuousState, EventUpdate, Frame, Input, Known, Lifecycle,
+    Coach, CoachState, ComfortOutput, ContinuousState, EventUpdate, Frame, Input, Known, Lifecycle,
     N_CONTINUOUS_STATES, Observable, Parameter, Setting, Unknown,
 };
 use crate::error::Error;
 use crate::fmi::FmiError;
 use crate::fmi::continuous::{known_of, unknown_of};
 use crate::fmi::variables::{Binding, Causality, VarType, Variability, Variable, table};
-use crate::sim::system::NY;
+use crate::model::points::Point;
+use crate::sim::system::{NY, Output};
 
 /// How one FMI base type is called and accessed in a layer.
 #[derive(Debug, Clone, Copy)]
@@ -93,9 +94,26 @@ struct ReadPlan {
     /// The first of `sim_slots` when they are consecutive (outputs read in the order of
     /// the output vector, as a master connecting all of them does): one copy.
     sim_run_from: Option<usize>,
+    /// The reads of a list of only simulator outputs and comfort statistics (the
+    /// comfort outputs a master fetches at every step), resolved to what each reads in
+    /// the stepping coach's outputs and statistics; empty for any other list.
+    view: Vec<ViewRead>,
+    /// Whether `view` reads a simulator output other than the weighted accelerations.
+    view_needs_outputs: bool,
     any_output: bool,
     any_state: bool,
     any_derivative: bool,
+}
+
+/// One value of a read plan's `view`, for [`Coach::stepping_outputs`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ViewRead {
+    /// A simulator output: its position in the output vector.
+    Sim(u8),
+    /// A weighted acceleration, at the point of that index (it needs no other output).
+    Weighted(u8),
+    /// A comfort statistic at the point of that index.
+    Comfort(ComfortOutput, u8),
 }
 
 /// A checked list of value references for the Real setter (see [`ReadPlan`]), valid
@@ -413,6 +431,22 @@ impl Model {
             }
             return Ok(());
         }
+        // only simulator outputs and comfort statistics (a master fetching the comfort
+        // outputs): read in place from a stepping coach, as Coach::observed reads them
+        if !plan.view.is_empty()
+            && let Some((y, weighted, stats)) =
+                self.coach.stepping_outputs(plan.view_needs_outputs)?
+        {
+            for (read, o) in plan.view.iter().zip(out.iter_mut()) {
+                *o = match *read {
+                    // `y` is there: the plan asked for the outputs (view_needs_outputs)
+                    ViewRead::Sim(k) => y.map_or(f64::NAN, |y| y[k as usize]),
+                    ViewRead::Weighted(k) => weighted[k as usize],
+                    ViewRead::Comfort(what, k) => stats.map_or(0.0, |s| what.of(&s[k as usize])),
+                };
+            }
+            return Ok(());
+        }
         // the outputs bring the coach up to date (in initialization mode the static
         // equilibrium under the inputs set so far), which the states are read from too
         let y = if plan.any_output || plan.any_state {
@@ -445,6 +479,7 @@ impl Model {
         let plan = &mut self.read_plan;
         plan.vrs.clear();
         plan.access.clear();
+        plan.view.clear();
         let (mut any_output, mut any_state, mut any_derivative) = (false, false, false);
         for vr in vrs {
             let access = match self.access.get(*vr as usize) {
@@ -474,6 +509,23 @@ impl Model {
             .all(|w| w[1] == w[0].wrapping_add(1));
         plan.sim_run_from =
             (consecutive && !plan.sim_slots.is_empty()).then(|| plan.sim_slots[0] as usize);
+        let weighted_slot = |point: Point| Output::WeightedAcceleration(point).index() as u8;
+        for access in &plan.access {
+            plan.view.push(match *access {
+                Access::SimOutput(k) => match Point::ALL.iter().find(|p| weighted_slot(**p) == k) {
+                    Some(point) => ViewRead::Weighted(point.index() as u8),
+                    None => ViewRead::Sim(k),
+                },
+                Access::Output(Observable::Comfort(what, point)) => {
+                    ViewRead::Comfort(what, point.index() as u8)
+                }
+                _ => {
+                    plan.view.clear();
+                    break;
+                }
+            });
+        }
+        plan.view_needs_outputs = plan.view.iter().any(|r| matches!(r, ViewRead::Sim(_)));
         plan.any_output = any_output;
         plan.any_state = any_state;
         plan.any_derivative = any_derivative;
@@ -767,3 +819,6 @@ impl Model {
         Ok(self.coach.completed_integrator_step()?)
     }
 }
+
+#[cfg(test)]
+mod tests;
