@@ -54,6 +54,13 @@ pub fn percentile_sorted(sorted: &[f64], p: f64) -> f64 {
     }
 }
 
+/// What [`ComfortStatistics::push_for`] allows for a sample's duration.
+const DURATION_RANGE: Range = Range::open(0.0, f64::INFINITY).describe("positive and finite");
+const DURATION_NAME: &str = "comfort statistics sample duration [s]";
+/// What [`ComfortStatistics::push`] allows for a_w (the messages name the range).
+const ACCELERATION_RANGE: Range = Range::open(f64::NEG_INFINITY, f64::INFINITY).describe("finite");
+const ACCELERATION_NAME: &str = "weighted acceleration a_w [m/s^2]";
+
 /// Comfort statistics of one weighted acceleration signal.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ComfortStatistics {
@@ -66,6 +73,9 @@ pub struct ComfortStatistics {
     position: f64,
     /// Index of the block being filled (= number of completed blocks).
     block_index: u64,
+    /// Where that block ends, in units of h: (block_index + 1) * samples_per_block,
+    /// kept with `block_index` so that a sample does not convert and multiply it again.
+    block_end: f64,
     /// Sum of a_w^2 times the fraction of each sample inside the current block.
     block_sum_sq: f64,
     /// Sum of a_w^2 over all samples.
@@ -163,6 +173,7 @@ impl ComfortStatistics {
             samples: 0,
             position: 0.0,
             block_index: 0,
+            block_end: samples_per_block,
             block_sum_sq: 0.0,
             total_sum_sq: 0.0,
             blocks: BlockValues::default(),
@@ -193,11 +204,9 @@ impl ComfortStatistics {
         weighted_acceleration_m_per_s2: f64,
         duration_s: f64,
     ) -> Result<(), Error> {
-        Error::check(
-            "comfort statistics sample duration [s]",
-            duration_s,
-            Range::open(0.0, f64::INFINITY).describe("positive and finite"),
-        )?;
+        if !DURATION_RANGE.contains(duration_s) {
+            return Err(Error::parameter(DURATION_NAME, duration_s, DURATION_RANGE));
+        }
         // a step of the sample time, the usual case, is one sample (h / h is exactly 1)
         let span = if duration_s == self.sample_time_s {
             1.0
@@ -213,16 +222,15 @@ impl ComfortStatistics {
     }
 
     fn push_span(&mut self, weighted_acceleration_m_per_s2: f64, span: f64) -> Result<(), Error> {
-        let a = Error::check(
-            "weighted acceleration a_w [m/s^2]",
-            weighted_acceleration_m_per_s2,
-            Range::open(f64::NEG_INFINITY, f64::INFINITY).describe("finite"),
-        )?;
+        let a = weighted_acceleration_m_per_s2;
+        if !a.is_finite() {
+            return Err(Error::parameter(ACCELERATION_NAME, a, ACCELERATION_RANGE));
+        }
         let a2 = a * a;
         let mut start = self.position;
         let end = start + span;
         loop {
-            let boundary = (self.block_index + 1) as f64 * self.samples_per_block;
+            let boundary = self.block_end;
             if end >= boundary {
                 self.block_sum_sq += a2 * (boundary - start);
                 self.complete_block();
@@ -246,6 +254,7 @@ impl ComfortStatistics {
         self.blocks.push(rms);
         self.block_sum_sq = 0.0;
         self.block_index += 1;
+        self.block_end = (self.block_index + 1) as f64 * self.samples_per_block;
     }
 
     /// Number of samples fed.
@@ -326,6 +335,7 @@ impl ComfortStatistics {
         let sorted = r.f64s(Range::exactly(blocks as f64))?;
         r.finish()?;
         s.block_index = blocks;
+        s.block_end = (blocks + 1) as f64 * s.samples_per_block;
         let blocks_by_samples = s.position / s.samples_per_block;
         if (blocks_by_samples - blocks as f64).abs() > 1.0 + 1e-9 * blocks_by_samples {
             return Err(Error::parameter(
