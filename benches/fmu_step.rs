@@ -36,9 +36,9 @@ use std::time::Instant;
 use fmi_api::{Api, vr};
 use railride::coach::Observable;
 use railride::fmi::variables::{Binding, table};
-use railride::sim::discrete::{Discrete, Key};
+use railride::sim::discrete::{Discrete, Key, PaddedState};
 use railride::sim::kernel::Kernel;
-use railride::sim::{CoachSystem, NU, NX, NY, Operating, Simulator};
+use railride::sim::{CoachSystem, NU, NY, Operating, Simulator};
 
 const H: f64 = 1e-3;
 /// Runs per figure; the median is reported.
@@ -204,7 +204,7 @@ fn kernel_only(ghz: f64) {
     for (what, u, du) in cases {
         let madds = disc.multiply_adds(&u, du);
         for kernel in Kernel::supported() {
-            let mut x = [0.0; NX];
+            let mut x = PaddedState::default();
             let mut y = [0.0; NY];
             let t = per_step(300_000, |n| {
                 for _ in 0..n {

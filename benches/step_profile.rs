@@ -33,9 +33,9 @@ use std::hint::black_box;
 use fmi_api::{Api, Component, vr};
 use railride::coach::{Coach, IntegerParameter, N_CONTINUOUS_STATES as N_STATES};
 use railride::ride::RideDrive;
-use railride::sim::discrete::{Discrete, Key};
+use railride::sim::discrete::{Discrete, Key, PaddedState};
 use railride::sim::kernel::{Kernel, Path};
-use railride::sim::{CoachSystem, NU, NX, NY, Operating, Simulator};
+use railride::sim::{CoachSystem, NU, NY, Operating, Simulator};
 use railride::track::{AxleOffsets, TrackQuality, TrackSource, TrackSpectrum};
 
 const H: f64 = 1e-3;
@@ -120,7 +120,7 @@ fn measured_kernel(
     disc: &Discrete,
     kernel: Kernel,
     part: &str,
-    x: &mut [f64; NX],
+    x: &mut PaddedState,
     u: &[f64; NU],
     du: Option<&[f64; NU]>,
     y: &mut [f64; NY],
@@ -368,7 +368,7 @@ fn main() {
                     Some([2e-2, -1e-2, 3e-2, 1e-2, 0.0, 0.0]),
                 ),
             };
-            let mut x = [0.0; NX];
+            let mut x = PaddedState::default();
             let mut y = [0.0; NY];
             let part = parts.get(3).copied().unwrap_or("both");
             run(n, |_| {

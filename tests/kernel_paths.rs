@@ -11,7 +11,7 @@
 
 use nalgebra::DMatrix;
 use railride::model::points::Point;
-use railride::sim::discrete::{CACHE_SIZE, Cache, Discrete, Key, discretise_dense};
+use railride::sim::discrete::{CACHE_SIZE, Cache, Discrete, Key, PaddedState, discretise_dense};
 use railride::sim::kernel::{Kernel, Path};
 use railride::sim::system::{N_FILTER, N_VEHICLE};
 use railride::sim::{CoachSystem, NU, NX, NY, Operating, Output, Simulator};
@@ -199,7 +199,8 @@ fn every_path_gives_the_bits_of_the_scalar_loop() {
                 let want = reference_step(&dense, &x, &u, du);
                 let want_y = reference_outputs(&sys, &x, &u);
                 // the weighted accelerations alone, as the comfort statistics take them
-                let weighted = disc.weighted_accelerations(&x, &u);
+                let padded = PaddedState::from_state(&x);
+                let weighted = disc.weighted_accelerations(&padded, &u);
                 let case = format!("h = {h}, factors {damping_factor:?}, trial {trial}");
                 assert_bits(
                     &weighted,
@@ -207,15 +208,16 @@ fn every_path_gives_the_bits_of_the_scalar_loop() {
                     &format!("weighted, {case}"),
                 );
                 for k in &kernels {
-                    let mut got = x;
-                    disc.step_on(*k, &mut got, &u, du);
+                    let mut next = padded;
+                    disc.step_on(*k, &mut next, &u, du);
+                    let got = next.to_state();
                     let case = format!(
                         "{} path, h = {h}, factors {damping_factor:?}, trial {trial}",
                         k.path().name()
                     );
                     assert_bits(&got, &want, &format!("step, {case}"));
                     let mut y = [0.0; NY];
-                    disc.outputs_on(*k, &x, &u, &mut y);
+                    disc.outputs_on(*k, &padded, &u, &mut y);
                     assert_bits(&y, &want_y, &format!("outputs, {case}"));
                     compared += 1;
                 }
@@ -276,7 +278,7 @@ fn trajectories_are_bit_identical_on_every_path() {
     let sys = CoachSystem::new(&vehicle, op);
     let disc = Discrete::new(&sys, Key::new(1e-3, op.zeta_c, op.damping_factor));
     let run = |kernel: Option<Kernel>| {
-        let mut x = [0.0; NX];
+        let mut x = PaddedState::default();
         let mut trace = Vec::new();
         for k in 0..5000 {
             let t = k as f64 * 1e-3;
@@ -306,7 +308,7 @@ fn trajectories_are_bit_identical_on_every_path() {
                 Some(kernel) => disc.outputs_on(kernel, &x, &u, &mut y),
                 None => disc.outputs(&x, &u, &mut y),
             }
-            trace.extend(x.iter().chain(&y).map(|v| v.to_bits()));
+            trace.extend(x.to_state().iter().chain(&y).map(|v| v.to_bits()));
         }
         trace
     };

@@ -138,7 +138,7 @@ proptest! {
         let mut b = a.clone();
         run(&mut a, n, h);
         b.step(n as f64 * h).unwrap();
-        let d = max_rel_diff(a.state(), b.state());
+        let d = max_rel_diff(&a.state(), &b.state());
         prop_assert!(d < 1e-10, "relative difference {}", d);
     }
 }
@@ -162,7 +162,7 @@ fn a_ramp_step_is_exact() {
         many.set_linear_rate(j, *r);
     }
     run(&mut many, 50, big_h / 50.0);
-    assert!(max_rel_diff(one.state(), many.state()) < 1e-10);
+    assert!(max_rel_diff(&one.state(), &many.state()) < 1e-10);
     for j in 0..NU {
         assert!((one.inputs().linear[j] - many.inputs().linear[j]).abs() <= 1e-12 * 2e4);
     }
@@ -178,7 +178,7 @@ fn a_ramp_step_is_exact() {
         }
         held.step(sub).unwrap();
     }
-    let d = max_rel_diff(one.state(), held.state());
+    let d = max_rel_diff(&one.state(), &held.state());
     assert!(d < 1e-6, "ramp vs midpoint-held substeps: {d}");
 }
 
@@ -206,9 +206,9 @@ fn long_runs_reach_and_keep_the_static_equilibrium_without_drift() {
     }
     // from the exact equilibrium, a million steps stay there up to round-off
     sim.settle();
-    let start = *sim.state();
+    let start = sim.state();
     run(&mut sim, 1_000_000, 1e-3);
-    let d = max_rel_diff(&start, sim.state());
+    let d = max_rel_diff(&start, &sim.state());
     assert!(d < 1e-12, "drift {d}");
     assert_eq!(sim.discretisations_computed(), 1);
 }
@@ -247,7 +247,7 @@ fn damping_factor_and_force_act_like_the_model_says() {
     b.set_zeta_c(2.0 * ZETA).unwrap();
     run(&mut a, 500, 1e-3);
     run(&mut b, 500, 1e-3);
-    assert!(max_rel_diff(a.state(), b.state()) < 1e-9);
+    assert!(max_rel_diff(&a.state(), &b.state()) < 1e-9);
     // A constant lift force F on both bogies raises the carbody statically by
     // 2F / (4 k_zc) relative to the bogies (two springs per bogie, two bogies).
     let v = vehicle();

@@ -64,7 +64,7 @@ impl Coach {
         }
         self.refresh()?;
         let sys = self.sim.system();
-        let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
+        let (x, u) = (self.sim.state(), self.sim.inputs().linear);
         let source = self.track.source;
         // the system with one damping factor one higher, for each factor asked about
         let shifted: Vec<Option<CoachSystem>> = crate::model::parts::Bogie::ALL

@@ -117,11 +117,56 @@ const fn adds_input(b: usize, j: usize) -> bool {
 }
 
 /// Position of state `i` in the padded layout.
-fn padded(i: usize) -> usize {
+const fn padded(i: usize) -> usize {
     if i < N_VEHICLE {
         i
     } else {
         i - N_VEHICLE + FILTER_ROW
+    }
+}
+
+/// A state vector in the kernel's padded row layout, one row block per cache line:
+/// the simulator keeps its state so, and the kernel writes each new row block whole and
+/// aligned (the unpadded vector puts the filters' blocks across cache lines, and a
+/// step then had to copy its rows into it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PaddedState(pub(crate) StateRows);
+
+impl Default for PaddedState {
+    fn default() -> Self {
+        Self([ZERO_LANE; STATE_BLOCKS])
+    }
+}
+
+impl PaddedState {
+    /// The padded layout of `x` (the padding rows zero).
+    pub fn from_state(x: &[f64; NX]) -> Self {
+        let mut p = Self::default();
+        p.0[0].0.copy_from_slice(&x[..LANES]);
+        p.0[1].0[..N_VEHICLE - LANES].copy_from_slice(&x[LANES..N_VEHICLE]);
+        for (k, block) in p.0[FILTER_BLOCK..].iter_mut().enumerate() {
+            block
+                .0
+                .copy_from_slice(&x[N_VEHICLE + k * N_FILTER..][..N_FILTER]);
+        }
+        p
+    }
+
+    /// The state vector.
+    pub fn to_state(&self) -> [f64; NX] {
+        let mut x = [0.0; NX];
+        x[..LANES].copy_from_slice(&self.0[0].0);
+        x[LANES..N_VEHICLE].copy_from_slice(&self.0[1].0[..N_VEHICLE - LANES]);
+        for (k, block) in self.0[FILTER_BLOCK..].iter().enumerate() {
+            x[N_VEHICLE + k * N_FILTER..][..N_FILTER].copy_from_slice(&block.0);
+        }
+        x
+    }
+
+    /// State `i` of the unpadded vector.
+    #[inline(always)]
+    pub fn at(&self, i: usize) -> f64 {
+        self.0[padded(i) / LANES].0[padded(i) % LANES]
     }
 }
 
@@ -256,15 +301,16 @@ impl Discrete {
     /// inputs, and each is its filter's dot product added to the +0 that those zero
     /// products sum to in the outputs. A non-finite vehicle state or input (whose
     /// product with zero is NaN) takes the whole outputs.
-    pub fn weighted_accelerations(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; FILTER_BLOCKS] {
+    pub fn weighted_accelerations(&self, x: &PaddedState, u: &[f64; NU]) -> [f64; FILTER_BLOCKS] {
         // v * 0 is NaN exactly for an infinite or NaN v, and a NaN survives the sums: a
         // finiteness test without a branch or an integer compare per value (the x86-64
-        // baseline has no 64-bit vector compare)
-        let (vehicle, _) = x.split_first_chunk::<N_VEHICLE>().expect("NX > N_VEHICLE");
+        // baseline has no 64-bit vector compare); the vehicle rows' padding is zero
         let mut probe = [0.0; 2];
-        for pair in vehicle.chunks_exact(2) {
-            probe[0] += pair[0] * 0.0;
-            probe[1] += pair[1] * 0.0;
+        for block in &x.0[..FILTER_BLOCK] {
+            for pair in block.0.chunks_exact(2) {
+                probe[0] += pair[0] * 0.0;
+                probe[1] += pair[1] * 0.0;
+            }
         }
         for pair in u.chunks_exact(2) {
             probe[0] += pair[0] * 0.0;
@@ -281,7 +327,7 @@ impl Discrete {
     /// The weighted accelerations taken from all outputs (a non-finite value).
     #[cold]
     #[inline(never)]
-    fn weighted_of_outputs(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; FILTER_BLOCKS] {
+    fn weighted_of_outputs(&self, x: &PaddedState, u: &[f64; NU]) -> [f64; FILTER_BLOCKS] {
         let mut y = [0.0; NY];
         self.outputs(x, u, &mut y);
         Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()])
@@ -290,13 +336,13 @@ impl Discrete {
     /// x <- Phi x + Gamma0 u (+ Gamma1 du when `du` is given), on the widest
     /// instruction-set path the CPU has ([`Kernel::best`]).
     #[inline]
-    pub fn step(&self, x: &mut [f64; NX], u: &[f64; NU], du: Option<&[f64; NU]>) {
+    pub fn step(&self, x: &mut PaddedState, u: &[f64; NU], du: Option<&[f64; NU]>) {
         self.step_on(self.kernel, x, u, du);
     }
 
     /// y = C x + D u, on the path of [`Self::step`].
     #[inline]
-    pub fn outputs(&self, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
+    pub fn outputs(&self, x: &PaddedState, u: &[f64; NU], y: &mut [f64; NY]) {
         self.outputs_on(self.kernel, x, u, y);
     }
 
@@ -313,23 +359,16 @@ impl Discrete {
     pub fn step_on(
         &self,
         kernel: Kernel,
-        x: &mut [f64; NX],
+        x: &mut PaddedState,
         u: &[f64; NU],
         du: Option<&[f64; NU]>,
     ) {
-        // The kernel returns every padded row, so that the compiler keeps each row block
-        // whole in one register instead of splitting off the two padding rows.
-        let next = kernel.step(self, x, u, du);
-        x[..LANES].copy_from_slice(&next[0].0);
-        x[LANES..N_VEHICLE].copy_from_slice(&next[1].0[..N_VEHICLE - LANES]);
-        for (k, block) in next[FILTER_BLOCK..].iter().enumerate() {
-            x[N_VEHICLE + k * N_FILTER..][..N_FILTER].copy_from_slice(&block.0);
-        }
+        kernel.step(self, x, u, du);
     }
 
     /// [`Self::outputs`] on the path of `kernel` (the same bits on every path).
     #[inline]
-    pub fn outputs_on(&self, kernel: Kernel, x: &[f64; NX], u: &[f64; NU], y: &mut [f64; NY]) {
+    pub fn outputs_on(&self, kernel: Kernel, x: &PaddedState, u: &[f64; NU], y: &mut [f64; NY]) {
         let rows = kernel.outputs(self, x, u);
         for (out, slot) in y.iter_mut().zip(SLOT_OF_OUTPUT) {
             *out = rows.blocks[slot / LANES].0[slot % LANES];
@@ -372,7 +411,7 @@ impl Discrete {
     #[inline(always)]
     pub(crate) fn step_rows<const ALL_BLOCKS: bool>(
         &self,
-        x: &[f64; NX],
+        x: &PaddedState,
         u: &[f64; NU],
         du: Option<&[f64; NU]>,
     ) -> StateRows {
@@ -391,13 +430,14 @@ impl Discrete {
     #[inline(always)]
     fn rows<const FIRST: usize, const COUNT: usize>(
         &self,
-        x: &[f64; NX],
+        x: &PaddedState,
         u: &[f64; NU],
         du: Option<&[f64; NU]>,
         next: &mut StateRows,
     ) {
         let mut acc = [[0.0; LANES]; COUNT];
-        for (col, &xj) in self.phi_vehicle.iter().zip(x[..N_VEHICLE].iter()) {
+        for (j, col) in self.phi_vehicle.iter().enumerate() {
+            let xj = x.at(j);
             for (a, c) in acc.iter_mut().zip(&col[FIRST..FIRST + COUNT]) {
                 axpy(a, &c.0, xj);
             }
@@ -405,7 +445,7 @@ impl Discrete {
         for (j, col) in self.phi_filter.iter().enumerate() {
             for (b, a) in acc.iter_mut().enumerate() {
                 if let Some(k) = (FIRST + b).checked_sub(FILTER_BLOCK) {
-                    axpy(a, &col[k].0, x[N_VEHICLE + k * N_FILTER + j]);
+                    axpy(a, &col[k].0, x.0[FILTER_BLOCK + k].0[j]);
                 }
             }
         }
@@ -442,10 +482,13 @@ impl Discrete {
     /// (whose product with zero is NaN) takes the exact sparse loop over the non-zero
     /// blocks of each column.
     #[inline(always)]
-    pub(crate) fn output_rows(&self, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
+    pub(crate) fn output_rows(&self, x: &PaddedState, u: &[f64; NU]) -> OutputRows {
+        // the padding rows are zero, so the whole blocks can be tested
         let mut finite = true;
-        for v in x {
-            finite &= v.is_finite();
+        for block in &x.0 {
+            for v in &block.0 {
+                finite &= v.is_finite();
+            }
         }
         for v in u {
             finite &= v.is_finite();
@@ -454,7 +497,8 @@ impl Discrete {
         if finite && self.structured {
             // the loops have constant bounds and are unrolled, so each block's column
             // test is resolved at compile time: no branch, no zero products
-            for (j, (col, &xj)) in self.c_vehicle.iter().zip(x).enumerate() {
+            for (j, col) in self.c_vehicle.iter().enumerate() {
+                let xj = x.at(j);
                 for (b, (a, c)) in acc.iter_mut().zip(col).enumerate() {
                     if adds_column(b, j) {
                         axpy(a, &c.0, xj);
@@ -471,7 +515,8 @@ impl Discrete {
                 }
             }
         } else {
-            for ((col, mask), &xj) in self.c_vehicle.iter().zip(&self.c_blocks).zip(x) {
+            for (j, (col, mask)) in self.c_vehicle.iter().zip(&self.c_blocks).enumerate() {
+                let xj = x.at(j);
                 for (b, (a, c)) in acc.iter_mut().zip(col).enumerate() {
                     if mask & 1 << b != 0 {
                         axpy(a, &c.0, xj);
@@ -502,11 +547,11 @@ impl Discrete {
     /// products in column order, p0 + p1 + ... + p7 (what the sum of an iterator gives:
     /// it starts from -0, and -0 + p0 is p0), one filter per lane.
     #[inline(always)]
-    fn filter_dots(&self, x: &[f64; NX]) -> [f64; FILTER_LANES] {
+    fn filter_dots(&self, x: &PaddedState) -> [f64; FILTER_LANES] {
         let mut dots = [0.0; FILTER_LANES];
         for (j, c) in self.c_filter.iter().enumerate() {
-            let z0 = N_VEHICLE + j;
-            let z = [x[z0], x[z0 + N_FILTER], x[z0 + 2 * N_FILTER], 0.0];
+            let filter = |k: usize| x.0[FILTER_BLOCK + k].0[j];
+            let z = [filter(0), filter(1), filter(2), 0.0];
             for ((d, c), z) in dots.iter_mut().zip(c).zip(z) {
                 *d = if j == 0 { c * z } else { *d + c * z };
             }
@@ -589,6 +634,21 @@ mod tests {
             let d = Discrete::new(&sys, Key::new(h, op.zeta_c, op.damping_factor));
             assert!(d.dropped_max < 1e-13, "h = {h}: {}", d.dropped_max);
         }
+    }
+
+    #[test]
+    fn the_padded_state_holds_the_state_vector() {
+        let x: [f64; NX] = std::array::from_fn(|i| i as f64 + 1.0);
+        let p = PaddedState::from_state(&x);
+        assert_eq!(p.to_state(), x);
+        for (i, v) in x.iter().enumerate() {
+            assert_eq!(p.at(i), *v);
+        }
+        // the padding rows are zero, and every value sits at its padded row
+        let placed: usize = p.0.iter().flat_map(|b| b.0).filter(|v| *v != 0.0).count();
+        assert_eq!(placed, NX);
+        assert_eq!((p.0[1].0[6], p.0[1].0[7]), (0.0, 0.0));
+        assert_eq!(p.0[FILTER_BLOCK].0[0], x[N_VEHICLE]);
     }
 
     #[test]

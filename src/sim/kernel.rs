@@ -23,7 +23,7 @@
 use std::sync::OnceLock;
 
 use crate::sim::continuous::{Continuous, Lane, Quad, STATE_BLOCKS};
-use crate::sim::discrete::{Discrete, OutputRows, StateRows};
+use crate::sim::discrete::{Discrete, OutputRows, PaddedState};
 use crate::sim::system::{NU, NX};
 
 /// An instruction-set path of the kernel.
@@ -111,15 +111,15 @@ impl Kernel {
         self.0
     }
 
-    /// The next state on this path, in the padded row layout.
+    /// The next state on this path, written into `x` whole row block by row block.
     #[inline]
     pub(crate) fn step(
         self,
         d: &Discrete,
-        x: &[f64; NX],
+        x: &mut PaddedState,
         u: &[f64; NU],
         du: Option<&[f64; NU]>,
-    ) -> StateRows {
+    ) {
         match self.0 {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: a Kernel holds Path::Avx512 only if is_x86_feature_detected!("avx512f")
@@ -129,13 +129,13 @@ impl Kernel {
             // SAFETY: a Kernel holds Path::Avx2 only if is_x86_feature_detected!("avx2")
             // said yes (Kernel::new), and step_avx2 enables only avx2.
             Path::Avx2 => unsafe { x86::step_avx2(d, x, u, du) },
-            _ => d.step_rows::<false>(x, u, du),
+            _ => x.0 = d.step_rows::<false>(x, u, du),
         }
     }
 
     /// The outputs on this path, in the padded row layout.
     #[inline]
-    pub(crate) fn outputs(self, d: &Discrete, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
+    pub(crate) fn outputs(self, d: &Discrete, x: &PaddedState, u: &[f64; NU]) -> OutputRows {
         match self.0 {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as in `step`: avx512f was detected when this Kernel was made.
@@ -178,30 +178,30 @@ mod x86 {
     #[target_feature(enable = "avx2")]
     pub(super) fn step_avx2(
         d: &Discrete,
-        x: &[f64; NX],
+        x: &mut PaddedState,
         u: &[f64; NU],
         du: Option<&[f64; NU]>,
-    ) -> StateRows {
-        d.step_rows::<true>(x, u, du)
+    ) {
+        x.0 = d.step_rows::<true>(x, u, du);
     }
 
     #[target_feature(enable = "avx512f")]
     pub(super) fn step_avx512(
         d: &Discrete,
-        x: &[f64; NX],
+        x: &mut PaddedState,
         u: &[f64; NU],
         du: Option<&[f64; NU]>,
-    ) -> StateRows {
-        d.step_rows::<true>(x, u, du)
+    ) {
+        x.0 = d.step_rows::<true>(x, u, du);
     }
 
     #[target_feature(enable = "avx2")]
-    pub(super) fn outputs_avx2(d: &Discrete, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
+    pub(super) fn outputs_avx2(d: &Discrete, x: &PaddedState, u: &[f64; NU]) -> OutputRows {
         d.output_rows(x, u)
     }
 
     #[target_feature(enable = "avx512f")]
-    pub(super) fn outputs_avx512(d: &Discrete, x: &[f64; NX], u: &[f64; NU]) -> OutputRows {
+    pub(super) fn outputs_avx512(d: &Discrete, x: &PaddedState, u: &[f64; NU]) -> OutputRows {
         d.output_rows(x, u)
     }
 

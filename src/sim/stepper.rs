@@ -10,7 +10,7 @@ use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
 use crate::model::points::Point;
 use crate::sim::continuous::{Continuous, ContinuousCache, OperatingKey};
-use crate::sim::discrete::{Cache, Key};
+use crate::sim::discrete::{Cache, Key, PaddedState};
 use crate::sim::system::{CoachSystem, FORCE, NU, NX, NY, Operating, Output};
 
 /// The irregularity under the four axles at the start of a step and its rate over it.
@@ -61,8 +61,9 @@ pub fn step_range() -> Range {
 pub struct Simulator {
     vehicle: Vehicle,
     zeta_c: f64,
-    /// State x = [p; M p' - P eta; filter states of C, B1, B2].
-    state: [f64; NX],
+    /// State x = [p; M p' - P eta; filter states of C, B1, B2], in the kernel's padded
+    /// layout (each step writes it whole, aligned row block by row block).
+    state: PaddedState,
     inputs: Inputs,
     /// Rates of the linear inputs over the next step (first-order hold).
     rates: [f64; NU],
@@ -111,7 +112,7 @@ impl Simulator {
         Ok(Self {
             vehicle,
             zeta_c,
-            state: [0.0; NX],
+            state: PaddedState::default(),
             inputs: Inputs::default(),
             rates: [0.0; NU],
             factor_rates: [0.0; 2],
@@ -147,8 +148,13 @@ impl Simulator {
     }
 
     /// The state vector.
-    pub fn state(&self) -> &[f64; NX] {
-        &self.state
+    pub fn state(&self) -> [f64; NX] {
+        self.state.to_state()
+    }
+
+    /// State `i` of the state vector.
+    pub fn state_at(&self, i: usize) -> f64 {
+        self.state.at(i)
     }
 
     /// The secondary damping ratio.
@@ -221,7 +227,7 @@ impl Simulator {
 
     /// Sets the state vector (a host that integrates it in continuous time).
     pub fn set_state(&mut self, state: &[f64; NX]) {
-        self.state = *state;
+        self.state = PaddedState::from_state(state);
         self.outputs_valid = false;
     }
 
@@ -257,7 +263,7 @@ impl Simulator {
     /// springs, zero rates, filters at rest), so that a run starting on a non-zero
     /// irregularity or force does not begin with a jump.
     pub fn settle(&mut self) {
-        self.state = self.system().equilibrium(&self.inputs.linear);
+        self.state = PaddedState::from_state(&self.system().equilibrium(&self.inputs.linear));
         self.outputs_valid = false;
     }
 
@@ -345,7 +351,7 @@ impl Simulator {
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
             zeta_c: self.zeta_c,
-            state: self.state,
+            state: self.state.to_state(),
             inputs: self.inputs,
             rates: self.rates,
             factor_rates: self.factor_rates,
@@ -357,7 +363,7 @@ impl Simulator {
     /// Restores saved data (the vehicle is restored by the caller).
     pub fn restore(&mut self, s: &Snapshot) {
         self.zeta_c = s.zeta_c;
-        self.state = s.state;
+        self.state = PaddedState::from_state(&s.state);
         self.inputs = s.inputs;
         self.rates = s.rates;
         self.factor_rates = s.factor_rates;

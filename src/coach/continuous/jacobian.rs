@@ -83,7 +83,7 @@ impl Coach {
         for (d, p) in du.iter_mut().zip(partials.per_distance) {
             *d += p * ds;
         }
-        let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
+        let (x, u) = (self.sim.state(), self.sim.inputs().linear);
         let factors = self.sim.inputs().damping_factor;
         let (mut d_dx, mut d_y) = ([0.0; NX], [0.0; NY]);
         let layout = self.sim.layout();

@@ -240,7 +240,7 @@ impl Coach {
     /// its distance and the integral of a_w^2 over the current block from its samples.
     pub fn continuous_state(&self, slot: ContinuousState) -> f64 {
         match slot {
-            ContinuousState::System(i) => self.sim.state()[i],
+            ContinuousState::System(i) => self.sim.state_at(i),
             ContinuousState::Distance => self.drive.distance_m(),
             ContinuousState::BlockIntegral(p) => match &self.continuous {
                 Some(part) => part.stats.integrals()[point_index(p)],
@@ -299,7 +299,7 @@ impl Coach {
         self.refresh()?;
         self.continuous_heights()?;
         let speed = self.speed_m_per_s;
-        let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
+        let (x, u) = (self.sim.state(), self.sim.inputs().linear);
         let layout = self.sim.layout();
         let dx: &mut [f64; NX] = (&mut out[..NX]).try_into().expect("NX derivatives");
         let aw = layout.derivatives_and_weighted(&x, &u, dx);
@@ -318,7 +318,7 @@ impl Coach {
         }
         Self::check_len("the derivative vector", out.len())?;
         self.refresh()?;
-        let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
+        let (x, u) = (self.sim.state(), self.sim.inputs().linear);
         let layout = self.sim.layout();
         let dx: &mut [f64; NX] = (&mut out[..NX]).try_into().expect("NX derivatives");
         let aw = layout.derivatives_and_weighted(&x, &u, dx);
@@ -396,7 +396,7 @@ impl Coach {
         self.continuous_heights()?;
         let part = self.continuous.as_deref().expect("a continuous coach");
         if part.outputs.is_none() {
-            let (x, u) = (*self.sim.state(), self.sim.inputs().linear);
+            let (x, u) = (self.sim.state(), self.sim.inputs().linear);
             let mut y = [0.0; NY];
             self.sim.layout().outputs(&x, &u, &mut y);
             self.continuous.as_mut().expect("checked").outputs = Some(y);
