@@ -346,10 +346,10 @@ impl Discrete {
         self.outputs_on(self.kernel, x, u, y);
     }
 
-    /// The output block that output `y` is computed in ([`SLOT_OF_OUTPUT`]): with a
-    /// non-finite state or input, a column reaches an output only if it is non-zero
-    /// somewhere in the output's block (where 0 x inf is NaN), so this is part of what
-    /// the outputs are then.
+    /// The output block that output `y` is computed in (the rows are grouped by the
+    /// vehicle columns they depend on): with a non-finite state or input, a column
+    /// reaches an output only if it is non-zero somewhere in the output's block (where
+    /// 0 x inf is NaN), so this is part of what the outputs are then.
     pub fn output_block(y: usize) -> usize {
         SLOT_OF_OUTPUT[y] / LANES
     }
