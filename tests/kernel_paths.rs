@@ -259,6 +259,8 @@ fn the_weighted_accelerations_alone_are_the_outputs_bits() {
         let want = *reading.outputs();
         let case = format!("step {k}");
         assert_bits(&sparing.weighted_accelerations(), &weighted(&want), &case);
+        // kept until the state or the inputs change
+        assert_bits(&sparing.weighted_accelerations(), &weighted(&want), &case);
         // read now and then: the step after a read computes all outputs at once
         if k % 7 == 3 {
             assert_bits(sparing.outputs(), &want, &case);

@@ -77,6 +77,10 @@ pub struct Simulator {
     continuous: ContinuousCache,
     outputs: [f64; NY],
     outputs_valid: bool,
+    /// The weighted accelerations computed alone ([`Self::weighted_accelerations`]),
+    /// current while `weighted_valid`.
+    weighted: [f64; 3],
+    weighted_valid: bool,
     /// Whether [`Self::outputs`] was called since the last step.
     outputs_read: bool,
     /// Whether it was called between the two steps before: then
@@ -122,6 +126,8 @@ impl Simulator {
             continuous: ContinuousCache::default(),
             outputs: [0.0; NY],
             outputs_valid: false,
+            weighted: [0.0; 3],
+            weighted_valid: false,
             outputs_read: false,
             outputs_read_last_step: true,
         })
@@ -170,7 +176,7 @@ impl Simulator {
     /// Sets linear input `j` of u (0..4: eta \[m\], 4..6: force \[N\]); must be finite.
     pub fn set_linear_input(&mut self, j: usize, value: f64) {
         self.inputs.linear[j] = value;
-        self.outputs_valid = false;
+        self.invalidate_outputs();
     }
 
     /// Sets the rate of linear input `j` over the following steps.
@@ -188,7 +194,7 @@ impl Simulator {
         let name = ["suspension.damping_factor_1", "suspension.damping_factor_2"][bogie];
         Error::check(name, value, damping_factor_range())?;
         self.inputs.damping_factor[bogie] = value;
-        self.outputs_valid = false;
+        self.invalidate_outputs();
         Ok(())
     }
 
@@ -201,7 +207,7 @@ impl Simulator {
     /// Sets zeta_c after checking its range.
     pub fn set_zeta_c(&mut self, zeta_c: f64) -> Result<(), Error> {
         self.zeta_c = Error::check("suspension.zeta_c", zeta_c, zeta_range())?;
-        self.outputs_valid = false;
+        self.invalidate_outputs();
         Ok(())
     }
 
@@ -210,7 +216,7 @@ impl Simulator {
         self.vehicle = vehicle;
         self.cache.clear();
         self.continuous.clear();
-        self.outputs_valid = false;
+        self.invalidate_outputs();
     }
 
     fn operating(&self) -> Operating {
@@ -228,7 +234,7 @@ impl Simulator {
     /// Sets the state vector (a host that integrates it in continuous time).
     pub fn set_state(&mut self, state: &[f64; NX]) {
         self.state = PaddedState::from_state(state);
-        self.outputs_valid = false;
+        self.invalidate_outputs();
     }
 
     /// The continuous-time layout of A, B, C, D at the current operating point, for
@@ -264,7 +270,7 @@ impl Simulator {
     /// irregularity or force does not begin with a jump.
     pub fn settle(&mut self) {
         self.state = PaddedState::from_state(&self.system().equilibrium(&self.inputs.linear));
-        self.outputs_valid = false;
+        self.invalidate_outputs();
     }
 
     /// Advances by `step_s` seconds with the held inputs and their rates.
@@ -296,7 +302,7 @@ impl Simulator {
         }
         self.time_s += step_s;
         self.last_step_s = step_s;
-        self.outputs_valid = false;
+        self.invalidate_outputs();
         self.outputs_read_last_step = self.outputs_read;
         self.outputs_read = false;
         Ok(())
@@ -341,10 +347,21 @@ impl Simulator {
             let y = self.current_outputs();
             return Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
         }
-        let key = Key::new(self.last_step_s, self.zeta_c, self.inputs.damping_factor);
-        let (vehicle, operating) = (&self.vehicle, self.operating());
-        let disc = self.cache.get(key, || CoachSystem::new(vehicle, operating));
-        disc.weighted_accelerations(&self.state, &self.inputs.linear)
+        if !self.weighted_valid {
+            let key = Key::new(self.last_step_s, self.zeta_c, self.inputs.damping_factor);
+            let (vehicle, operating) = (&self.vehicle, self.operating());
+            let disc = self.cache.get(key, || CoachSystem::new(vehicle, operating));
+            self.weighted = disc.weighted_accelerations(&self.state, &self.inputs.linear);
+            self.weighted_valid = true;
+        }
+        self.weighted
+    }
+
+    /// The outputs (and the weighted accelerations computed alone) are no longer
+    /// current: the state, the inputs or the operating point changed.
+    fn invalidate_outputs(&mut self) {
+        self.outputs_valid = false;
+        self.weighted_valid = false;
     }
 
     /// The plain data to save.
@@ -369,7 +386,7 @@ impl Simulator {
         self.factor_rates = s.factor_rates;
         self.time_s = s.time_s;
         self.last_step_s = s.last_step_s;
-        self.outputs_valid = false;
+        self.invalidate_outputs();
     }
 
     /// Index of active force `bogie` in u.
