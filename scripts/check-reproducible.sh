@@ -10,7 +10,9 @@
 # rustc as relative paths; the cross builds remap the cargo home and the std sources
 # (--remap-path-prefix); the PE header gets no link time (ld --no-insert-timestamp); the
 # ELF build ids are hashes of the contents; the FMUs' zip entries carry a fixed date; and
-# the build records name the cargo home and the sysroot instead of spelling them out.
+# the build records name the cargo home and the sysroot instead of spelling them out; and
+# the win64 link spells the target directory's inputs relative to the output
+# (scripts/mingw-link.sh), because GNU ld orders a DLL's imports by the input paths.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
@@ -19,7 +21,14 @@ if [ ! -f "$target/fmu/railride.fmu" ] || [ ! -d "$target/fmu/platforms/aarch64-
     echo "error: run scripts/fmu-all-platforms.sh first" >&2
     exit 1
 fi
-copy="$(mktemp -d /tmp/railride-reproducible.XXXXXX)"
+# the copy lies on the other side of /usr (MinGW's import libraries) from the checkout
+# in the byte order of paths, so that bytes depending on that order differ here
+if [ "$(printf '%s\n' "$root" /usr | LC_ALL=C sort | head -1)" = /usr ]; then
+    base=/tmp
+else
+    base=/var/tmp
+fi
+copy="$(mktemp -d "$base/railride-reproducible.XXXXXX")"
 trap 'rm -rf "$copy"' EXIT
 mkdir -p "$copy/railride"
 # the working tree as it is (tracked and new files, without target/ and .venv/)

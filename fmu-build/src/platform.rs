@@ -163,6 +163,10 @@ pub fn staged(root: &Path, platform: Platform) -> Result<Built> {
     })
 }
 
+/// The win64 build's linker, relative to the workspace root: a wrapper of MinGW-w64's
+/// gcc that keeps the DLL's bytes independent of the checkout's path.
+pub const WINDOWS_LINKER: &str = "scripts/mingw-link.sh";
+
 /// Debian's Rust, which builds the cross libraries.
 #[derive(Clone, Debug)]
 pub struct CrossToolchain {
@@ -213,9 +217,16 @@ impl CrossToolchain {
     }
 
     /// `rustc`'s flags for `platform` (remapped paths, linker, sysroot, PE timestamps).
-    pub fn rustflags(&self, platform: Platform) -> Vec<String> {
+    pub fn rustflags(&self, root: &Path, platform: Platform) -> Vec<String> {
+        let linker = match platform {
+            // MinGW's gcc with the target directory's inputs spelled relative to the
+            // output, so that ld's order of the DLL's imports does not depend on where
+            // the checkout is (the script says why)
+            Platform::X86_64Windows => root.join(WINDOWS_LINKER).display().to_string(),
+            _ => platform.c_compiler().to_string(),
+        };
         let mut flags = vec![
-            format!("-Clinker={}", platform.c_compiler()),
+            format!("-Clinker={linker}"),
             // the registry sources' paths (panic locations) say nothing of the machine
             format!("--remap-path-prefix={}=/cargo", cargo_home().display()),
         ];
@@ -266,7 +277,7 @@ impl CrossToolchain {
             .env("CARGO_TARGET_DIR", Self::target_dir(root))
             .env(
                 "CARGO_ENCODED_RUSTFLAGS",
-                self.rustflags(platform).join("\u{1f}"),
+                self.rustflags(root, platform).join("\u{1f}"),
             )
             .env(
                 format!("CARGO_TARGET_{triple_env}_RUNNER"),
@@ -548,7 +559,7 @@ pub fn build_cross(root: &Path, tc: &CrossToolchain, platform: Platform) -> Resu
         rustc: &tc.rustc,
         cargo: &tc.cargo,
         command: format!("{} {command}", env_prefix(platform)),
-        rustflags: tc.rustflags(platform),
+        rustflags: tc.rustflags(root, platform),
         std,
         packages,
         placeholders: vec![
