@@ -10,7 +10,7 @@ use crate::error::{Error, Range};
 use crate::model::matrices::{N_AXLES, Vehicle};
 use crate::model::points::Point;
 use crate::sim::continuous::{Continuous, ContinuousCache, OperatingKey};
-use crate::sim::discrete::{Cache, Key, PaddedState};
+use crate::sim::discrete::{Cache, Discrete, Key, PaddedState};
 use crate::sim::system::{CoachSystem, FORCE, NU, NX, NY, Operating, Output};
 
 /// The irregularity under the four axles at the start of a step and its rate over it.
@@ -276,9 +276,8 @@ impl Simulator {
     /// Advances by `step_s` seconds with the held inputs and their rates.
     pub fn step(&mut self, step_s: f64) -> Result<(), Error> {
         Error::check("communication step size", step_s, step_range())?;
-        let key = Key::new(step_s, self.zeta_c, self.inputs.damping_factor);
-        let (vehicle, operating) = (&self.vehicle, self.operating());
-        let disc = self.cache.get(key, || CoachSystem::new(vehicle, operating));
+        let operating = self.operating();
+        let disc = discretisation(&mut self.cache, &self.vehicle, operating, step_s);
         let ramp = self.rates.iter().any(|r| *r != 0.0);
         disc.step(
             &mut self.state,
@@ -327,9 +326,8 @@ impl Simulator {
     /// The outputs, computed if they are not current.
     fn current_outputs(&mut self) -> &[f64; NY] {
         if !self.outputs_valid {
-            let key = Key::new(self.last_step_s, self.zeta_c, self.inputs.damping_factor);
-            let (vehicle, operating) = (&self.vehicle, self.operating());
-            let disc = self.cache.get(key, || CoachSystem::new(vehicle, operating));
+            let (operating, step_s) = (self.operating(), self.last_step_s);
+            let disc = discretisation(&mut self.cache, &self.vehicle, operating, step_s);
             disc.outputs(&self.state, &self.inputs.linear, &mut self.outputs);
             self.outputs_valid = true;
         }
@@ -348,9 +346,8 @@ impl Simulator {
             return Point::ALL.map(|p| y[Output::WeightedAcceleration(p).index()]);
         }
         if !self.weighted_valid {
-            let key = Key::new(self.last_step_s, self.zeta_c, self.inputs.damping_factor);
-            let (vehicle, operating) = (&self.vehicle, self.operating());
-            let disc = self.cache.get(key, || CoachSystem::new(vehicle, operating));
+            let (operating, step_s) = (self.operating(), self.last_step_s);
+            let disc = discretisation(&mut self.cache, &self.vehicle, operating, step_s);
             self.weighted = disc.weighted_accelerations(&self.state, &self.inputs.linear);
             self.weighted_valid = true;
         }
@@ -393,6 +390,19 @@ impl Simulator {
     pub fn force_index(bogie: usize) -> usize {
         FORCE + bogie
     }
+}
+
+/// The cached discretisation of `vehicle` at `operating` over a step of `step_s` (the
+/// one used last in every step but the first after a change).
+#[inline]
+fn discretisation<'c>(
+    cache: &'c mut Cache,
+    vehicle: &Vehicle,
+    operating: Operating,
+    step_s: f64,
+) -> &'c Discrete {
+    let key = Key::new(step_s, operating.zeta_c, operating.damping_factor);
+    cache.get(key, || CoachSystem::new(vehicle, operating))
 }
 
 /// Allowed secondary damping ratios.

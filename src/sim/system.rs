@@ -61,10 +61,9 @@ impl Output {
 
     /// Position in the output vector.
     pub fn index(self) -> usize {
-        let point = |p: Point| Point::ALL.iter().position(|q| *q == p).unwrap_or(0);
         match self {
-            Output::CarbodyAcceleration(p) => point(p),
-            Output::WeightedAcceleration(p) => 3 + point(p),
+            Output::CarbodyAcceleration(p) => p.index(),
+            Output::WeightedAcceleration(p) => 3 + p.index(),
             Output::Coordinate(k) => 6 + k,
             Output::Rate(k) => 6 + N_DOF + k,
             Output::Stroke(i) => 6 + 2 * N_DOF + i,

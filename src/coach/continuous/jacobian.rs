@@ -11,7 +11,7 @@
 //! block integral.
 
 use super::super::Coach;
-use super::{ContinuousState, point_index};
+use super::ContinuousState;
 use crate::coach::quantities::{ComfortOutput, Input, Observable};
 use crate::error::Error;
 use crate::model::matrices::{N_AXLES, Vehicle};
@@ -66,7 +66,7 @@ impl Coach {
             match *k {
                 Known::State(ContinuousState::System(i)) => dx[i] += seed,
                 Known::State(ContinuousState::Distance) => ds += seed,
-                Known::State(ContinuousState::BlockIntegral(p)) => dq[point_index(p)] += seed,
+                Known::State(ContinuousState::BlockIntegral(p)) => dq[p.index()] += seed,
                 Known::Input(Input::DampingFactor(b)) => dfactor[b.index()] += seed,
                 Known::Input(Input::LeadingHeight) if source == TrackSourceKind::Profile => {
                     for (d, p) in du.iter_mut().zip(partials.per_leading) {
@@ -128,7 +128,7 @@ impl Coach {
                 Unknown::Output(Observable::Distance) => ds,
                 Unknown::Output(Observable::AppliedHeight(a)) => du[a.index()],
                 Unknown::Output(Observable::Comfort(ComfortOutput::NGauss, p)) => {
-                    let k = point_index(p);
+                    let k = p.index();
                     part.stats.n_gauss_per_integral(k, t) * dq[k]
                 }
                 Unknown::Output(Observable::Comfort(..)) => 0.0,

@@ -91,7 +91,7 @@ impl ContinuousState {
         match self {
             ContinuousState::System(i) => i,
             ContinuousState::Distance => DISTANCE,
-            ContinuousState::BlockIntegral(p) => INTEGRALS + point_index(p),
+            ContinuousState::BlockIntegral(p) => INTEGRALS + p.index(),
         }
     }
 
@@ -121,10 +121,6 @@ impl ContinuousState {
             ContinuousState::BlockIntegral(p) => format!("states.aw2_integral_{}", p.name()),
         }
     }
-}
-
-fn point_index(p: Point) -> usize {
-    Point::ALL.iter().position(|q| *q == p).unwrap_or(0)
 }
 
 /// What [`Coach::event_update`] did.
@@ -243,7 +239,7 @@ impl Coach {
             ContinuousState::System(i) => self.sim.state_at(i),
             ContinuousState::Distance => self.drive.distance_m(),
             ContinuousState::BlockIntegral(p) => match &self.continuous {
-                Some(part) => part.stats.integrals()[point_index(p)],
+                Some(part) => part.stats.integrals()[p.index()],
                 None => self.drive.comfort_at(p).map_or(0.0, |s| s.block_integral()),
             },
         }
