@@ -294,15 +294,7 @@ impl Coach {
         self.part()?;
         self.refresh()?;
         self.continuous_heights()?;
-        let speed = self.speed_m_per_s;
-        let (x, u) = (self.sim.state(), self.sim.inputs().linear);
-        let layout = self.sim.layout();
-        let dx: &mut [f64; NX] = (&mut out[..NX]).try_into().expect("NX derivatives");
-        let aw = layout.derivatives_and_weighted(&x, &u, dx);
-        out[DISTANCE] = speed;
-        for (o, a) in out[INTEGRALS..].iter_mut().zip(aw) {
-            *o = a * a;
-        }
+        self.write_derivatives(out);
         Ok(())
     }
 
@@ -314,15 +306,22 @@ impl Coach {
         }
         Self::check_len("the derivative vector", out.len())?;
         self.refresh()?;
+        self.write_derivatives(out);
+        Ok(())
+    }
+
+    /// A x + B u at the simulator's state and inputs, the speed and a_w^2 at C, B1, B2
+    /// into `out` (of the checked length), in one pass of the layout.
+    fn write_derivatives(&mut self, out: &mut [f64]) {
+        let speed = self.speed_m_per_s;
         let (x, u) = (self.sim.state(), self.sim.inputs().linear);
         let layout = self.sim.layout();
         let dx: &mut [f64; NX] = (&mut out[..NX]).try_into().expect("NX derivatives");
         let aw = layout.derivatives_and_weighted(&x, &u, dx);
-        out[DISTANCE] = self.speed_m_per_s;
+        out[DISTANCE] = speed;
         for (o, a) in out[INTEGRALS..].iter_mut().zip(aw) {
             *o = a * a;
         }
-        Ok(())
     }
 
     /// The next time event \[s\]: the end of the current 5 s block.
